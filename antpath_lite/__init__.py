@@ -1,0 +1,40 @@
+"""antpath_lite: ant-colony robot path planning, for teaching and for reference.
+
+A re-implementation of the planners of a 2014 Brno master's thesis ("Robot
+path planning by means of ant algorithms"): SACO and SACOdm after Garcia et
+al. (2009), MSAC and RNA after Zhu et al. (2011), with exact baselines
+(wavefront, A*).
+
+Importing the package does not import matplotlib; only drawing does.
+
+Examples
+--------
+>>> from antpath_lite import load_scene, plan
+>>> scene = load_scene("free50")
+>>> round(plan("wavefront", scene.grid, scene.start, scene.goal).length, 2)
+65.05
+"""
+from __future__ import annotations
+
+from .grid import Grid, Moves
+from .paths import (InvalidPathError, check_path, light_smoothing, octile_distance,
+                    path_length, process_path, remove_cycles)
+from .planners import PLANNERS, get_planner, plan_astar, plan_wavefront
+from .results import PlanResult
+from .scenes import (DynamicObstacle, Scene, SceneFormatError, list_scenes, load_scene,
+                     random_scene, save_scene)
+
+__version__ = "0.1.0"
+
+
+def plan(planner: str, grid: Grid, start, goal, **params) -> PlanResult:
+    """Run a planner by its registry name: ``plan("astar", grid, start, goal)``."""
+    return get_planner(planner)(grid, start, goal, **params)
+
+
+__all__ = [
+    "Grid", "Moves", "PlanResult", "Scene", "DynamicObstacle", "SceneFormatError",
+    "InvalidPathError", "PLANNERS", "get_planner", "plan", "plan_astar", "plan_wavefront",
+    "check_path", "path_length", "octile_distance", "remove_cycles", "light_smoothing",
+    "process_path", "list_scenes", "load_scene", "save_scene", "random_scene",
+]

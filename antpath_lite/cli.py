@@ -1,0 +1,215 @@
+"""The command line: ``python -m antpath_lite <command> ...``.
+
+Commands: ``scenes`` (list the scene library), ``plan`` (one planner on one
+scene), ``scen`` (a planner over a Moving AI scenario file). Exit codes: 0
+success, 2 bad input with a one-line message (never a traceback for a
+user's mistake). matplotlib is imported only when ``--out`` draws a figure.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Sequence
+
+from .grid import Moves
+from .planners import PLANNERS, get_planner
+from .scenes import (SceneFormatError, find_scen_map, list_scenes, load_scene,
+                     read_movingai_map, read_movingai_scen)
+
+
+class UserError(Exception):
+    """A mistake in the command line's input: reported in one line, exit code 2."""
+
+
+def parse_cell_arg(text: str | None, what: str):
+    """``"3,4"`` -> ``(3, 4)``."""
+    if text is None:
+        return None
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 2 or not all(p.lstrip("-").isdigit() for p in parts):
+        raise UserError(f"--{what} must be ROW,COL (two whole numbers, e.g. 3,4), got {text!r}")
+    return (int(parts[0]), int(parts[1]))
+
+
+def _default_moves(path_or_name: str) -> Moves:
+    # The Moving AI format forbids corner cutting; the thesis ran unconditional 8.
+    return Moves.EIGHT_NO_CUT if str(path_or_name).lower().endswith(".map") else Moves.EIGHT
+
+
+def _check_out(path: str | None, force: bool) -> Path | None:
+    if path is None:
+        return None
+    out = Path(path)
+    if out.exists() and not force:
+        raise UserError(f"{out} already exists; choose another --out or add --force to replace it")
+    if not out.parent.exists():
+        raise UserError(f"the folder {out.parent} for --out does not exist")
+    return out
+
+
+def _fmt(x: float | None, nd: int = 2) -> str:
+    return "none" if x is None or not math.isfinite(x) else f"{x:.{nd}f}"
+
+
+# -- commands ---------------------------------------------------------------------
+def cmd_scenes(args) -> int:
+    rows = []
+    for name in list_scenes():
+        s = load_scene(name)
+        rows.append({"name": name, "rows": s.grid.height, "cols": s.grid.width,
+                     "start": list(s.start), "goal": list(s.goal),
+                     "optimal": dict(s.optimal), "moving_obstacles": len(s.obstacles),
+                     "description": s.description})
+    if args.json:
+        print(json.dumps(rows, indent=1))
+        return 0
+    print(f"{'scene':<18} {'size':>7}  {'start':>8} {'goal':>8}  {'opt 4':>7} {'opt 8':>7} {'8-no-cut':>8}  moving")
+    for r in rows:
+        o = r["optimal"]
+        print(f"{r['name']:<18} {r['rows']:>3}x{r['cols']:<3}  {str(tuple(r['start'])):>8} {str(tuple(r['goal'])):>8}  "
+              f"{_fmt(o.get('4')):>7} {_fmt(o.get('8')):>7} {_fmt(o.get('8-no-cut')):>8}  {r['moving_obstacles']:>6}")
+    return 0
+
+
+def cmd_plan(args) -> int:
+    out = _check_out(args.out, args.force)
+    start = parse_cell_arg(args.start, "start")
+    goal = parse_cell_arg(args.goal, "goal")
+    scene = load_scene(args.scene, start=start, goal=goal)
+    if scene.start is None or scene.goal is None:
+        raise UserError(f"{args.scene} is a bare map without start and goal: add --start ROW,COL --goal ROW,COL")
+    moves = Moves.parse(args.moves) if args.moves else _default_moves(args.scene)
+    planner = get_planner(args.planner)
+    params = {"moves": moves}
+    if args.seed is not None:
+        params["seed"] = args.seed
+    result = planner(scene.grid, scene.start, scene.goal, **params)
+    optimal = scene.optimal.get(moves.value) if scene.optimal else None
+    if args.json:
+        d = result.to_dict()
+        d.update(scene=scene.name, start=list(scene.start), goal=list(scene.goal), moves=moves.value,
+                 optimal=optimal)
+        print(json.dumps(d))
+    else:
+        print(f"scene:   {scene.name} ({scene.grid.height}x{scene.grid.width}), start {scene.start}, goal {scene.goal}")
+        print(f"planner: {result.planner}, moves {moves.value} ({moves.label})")
+        print(f"found:   {'yes' if result.found else 'no'}")
+        print(f"length:  {_fmt(result.length, 4)}" + (f" (optimal {_fmt(optimal, 4)})" if optimal else ""))
+        print(f"time:    {result.seconds * 1000:.2f} ms")
+        print(f"note:    {result.message}")
+    if out is not None:
+        import matplotlib
+        matplotlib.use("Agg")
+        from .plotting import plot_scene, save_figure
+        ax = plot_scene(scene, paths=result, field=result.field if args.field else None,
+                        field_label=result.field_name)
+        save_figure(ax, out)
+        if not args.json:
+            print(f"figure:  {out}")
+    return 0 if result.found or not args.require_path else 1
+
+
+def cmd_scen(args) -> int:
+    scen_path = Path(args.file)
+    if not scen_path.is_file():
+        raise UserError(f"no scenario file {scen_path}")
+    scenarios = read_movingai_scen(scen_path)
+    if args.limit is not None:
+        if args.limit < 0:
+            raise UserError(f"--limit must be >= 0, got {args.limit}")
+        scenarios = scenarios[:args.limit]
+    planner = get_planner(args.planner)
+    moves = Moves.parse(args.moves) if args.moves else Moves.EIGHT_NO_CUT
+    maps = {}
+    solved = exact = 0
+    ratios = []
+    t0 = time.perf_counter()
+    for sc in scenarios:
+        if sc.map_name not in maps:
+            grid = read_movingai_map(find_scen_map(scen_path, sc.map_name))
+            if grid.shape != (sc.height, sc.width):
+                raise UserError(f"{sc.map_name} is {grid.height}x{grid.width} but the scenario says "
+                                f"{sc.height}x{sc.width}")
+            maps[sc.map_name] = grid
+        grid = maps[sc.map_name]
+        kwargs = {"moves": moves}
+        if args.planner == "wavefront":
+            kwargs["full_field"] = False  # one query: stop the wave at the start
+        res = planner(grid, sc.start, sc.goal, **kwargs)
+        if res.found:
+            solved += 1
+            if sc.optimal > 0:
+                ratio = res.length / sc.optimal
+            else:
+                ratio = 1.0 if res.length == 0 else math.inf
+            ratios.append(ratio)
+            if abs(res.length - sc.optimal) <= 1e-6 * max(1.0, sc.optimal):
+                exact += 1
+    seconds = time.perf_counter() - t0
+    summary = {"scenarios": len(scenarios), "solved": solved, "exact": exact,
+               "worst_ratio": max(ratios) if ratios else None,
+               "mean_ratio": sum(ratios) / len(ratios) if ratios else None,
+               "seconds": seconds, "planner": args.planner, "moves": moves.value}
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        print(f"{scen_path.name}: {summary['scenarios']} scenarios with {args.planner} ({moves.value})")
+        print(f"solved {solved}, exactly optimal {exact}, worst ratio {_fmt(summary['worst_ratio'], 6)}, "
+              f"mean ratio {_fmt(summary['mean_ratio'], 6)}, {seconds:.2f} s")
+    return 0
+
+
+# -- parser -------------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m antpath_lite",
+                                description="Ant-colony robot path planning: scenes, planners, experiments.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+
+    s = sub.add_parser("scenes", help="list the scene library with sizes and optimal lengths")
+    s.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    s.set_defaults(func=cmd_scenes)
+
+    s = sub.add_parser("plan", help="run one planner on one scene")
+    s.add_argument("--scene", required=True, help="built-in scene name, .scene file, Moving AI .map or image")
+    s.add_argument("--planner", default="astar", help=f"one of: {', '.join(PLANNERS)} (default astar)")
+    s.add_argument("--start", help="ROW,COL (required for a bare .map)")
+    s.add_argument("--goal", help="ROW,COL (required for a bare .map)")
+    s.add_argument("--moves", help="4, 8 or 8-no-cut (default 8; 8-no-cut for a Moving AI .map)")
+    s.add_argument("--seed", type=int, help="seed for the ant planners")
+    s.add_argument("--out", help="write a figure (PNG) to this file")
+    s.add_argument("--field", action="store_true", help="draw the planner's field (cost-to-goal, pheromone) under the path")
+    s.add_argument("--force", action="store_true", help="replace an existing --out file")
+    s.add_argument("--require-path", action="store_true", help="exit 1 when no path is found")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(func=cmd_plan)
+
+    s = sub.add_parser("scen", help="run a planner over a Moving AI .scen file (map found beside it)")
+    s.add_argument("file", help="the .scen file")
+    s.add_argument("--planner", default="astar", help=f"one of: {', '.join(PLANNERS)} (default astar)")
+    s.add_argument("--moves", help="move rule (default 8-no-cut, the format's own)")
+    s.add_argument("--limit", type=int, help="run only the first N scenarios")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(func=cmd_scen)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return args.func(args)
+    except (UserError, SceneFormatError, ValueError, FileNotFoundError, FileExistsError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # output piped into `head` and closed early
+        return 0
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130

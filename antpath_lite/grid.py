@@ -1,0 +1,423 @@
+"""Occupancy grids, move rules and neighbour tables.
+
+The world of the thesis (Brno 2014, section 4.1) is a rectangular matrix in
+which 0 is a free cell and 1 an obstacle; one cell is one robot step. A
+:class:`Grid` wraps that matrix as an immutable boolean array (``True`` =
+obstacle) and answers the questions every planner asks: is a cell free,
+which cells can be reached in one move, what does the move cost.
+
+Cells are ``(row, col)`` tuples everywhere; arrays are indexed
+``[row, col]``. Planners that need speed work on *flat* indices
+``row * width + col`` through :meth:`Grid.neighbour_table`.
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+from typing import Iterable, Iterator, Sequence
+
+import numpy as np
+
+SQRT2 = math.sqrt(2.0)
+
+Cell = tuple[int, int]
+
+#: The eight compass offsets, clockwise from north. Orthogonal offsets sit at
+#: even positions, so the two orthogonal cells a diagonal "cuts" are its
+#: neighbours in this list.
+OFFSETS_8: tuple[Cell, ...] = (
+    (-1, 0), (-1, 1), (0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1),
+)
+OFFSETS_4: tuple[Cell, ...] = ((-1, 0), (0, 1), (1, 0), (0, -1))
+
+
+class Moves(enum.Enum):
+    """The move rule of a run (thesis section 4.1, "diagonal rule").
+
+    ``FOUR``
+        Only the four orthogonal steps, each of cost 1.
+    ``EIGHT``
+        Plain 8-connectivity, the thesis' *unconditional* diagonal: a point
+        robot among obstacles that were already inflated. Diagonal cost
+        sqrt(2).
+    ``EIGHT_NO_CUT``
+        The thesis' *conditional* diagonal: a diagonal step needs both
+        orthogonal cells beside it free, so a robot the size of one cell
+        never cuts a corner. This is also the Moving AI benchmark rule.
+
+    The value is the name used on the command line: ``"4"``, ``"8"``,
+    ``"8-no-cut"``.
+    """
+
+    FOUR = "4"
+    EIGHT = "8"
+    EIGHT_NO_CUT = "8-no-cut"
+
+    @classmethod
+    def parse(cls, value: "Moves | str | int") -> "Moves":
+        """Turn ``"4"``, ``"8"``, ``"8-no-cut"``, an int or a member into a member.
+
+        Examples
+        --------
+        >>> Moves.parse("8-no-cut")
+        <Moves.EIGHT_NO_CUT: '8-no-cut'>
+        >>> Moves.parse(4)
+        <Moves.FOUR: '4'>
+        """
+        if isinstance(value, cls):
+            return value
+        text = str(value).strip().lower()
+        aliases = {
+            "4": cls.FOUR, "four": cls.FOUR,
+            "8": cls.EIGHT, "eight": cls.EIGHT, "unconditional": cls.EIGHT,
+            "8-no-cut": cls.EIGHT_NO_CUT, "8_no_cut": cls.EIGHT_NO_CUT,
+            "eight_no_cut": cls.EIGHT_NO_CUT, "conditional": cls.EIGHT_NO_CUT,
+        }
+        if text in aliases:
+            return aliases[text]
+        raise ValueError(
+            f"unknown move rule {value!r}; use one of '4', '8' or '8-no-cut' "
+            "(8-connected without corner cutting)"
+        )
+
+    @property
+    def offsets(self) -> tuple[Cell, ...]:
+        """The ``(d_row, d_col)`` offsets this rule may use."""
+        return OFFSETS_4 if self is Moves.FOUR else OFFSETS_8
+
+    @property
+    def label(self) -> str:
+        """A short human label for legends and tables."""
+        return {
+            Moves.FOUR: "4-connected",
+            Moves.EIGHT: "8-connected",
+            Moves.EIGHT_NO_CUT: "8-connected, no corner cutting",
+        }[self]
+
+
+@dataclass(frozen=True)
+class NeighbourTable:
+    """Legal moves of every cell of a grid under one move rule, as flat arrays.
+
+    Attributes
+    ----------
+    index : numpy.ndarray
+        ``(n_cells, k)`` int array; ``index[i, j]`` is the flat index reached
+        from cell ``i`` by offset ``j``, or ``-1`` where that move is illegal
+        (off the grid, into an obstacle, corner cutting, or ``i`` itself is
+        an obstacle).
+    cost : numpy.ndarray
+        ``(k,)`` float array: the cost of offset ``j`` (1 or sqrt(2)).
+    offsets : tuple of (int, int)
+        The offsets, in column order of ``index``.
+    adjacency : list of list of (int, float)
+        The same information as Python lists, for the heap-based planners
+        where list access beats numpy indexing.
+    """
+
+    index: np.ndarray
+    cost: np.ndarray
+    offsets: tuple[Cell, ...]
+    adjacency: list
+
+
+class Grid:
+    """An immutable occupancy grid (``True`` = obstacle, the thesis' 1).
+
+    Parameters
+    ----------
+    occupancy : array_like of bool, shape (rows, cols)
+        Obstacle mask. It is copied; later changes to the argument do not
+        reach the grid.
+
+    Examples
+    --------
+    >>> g = Grid.from_ascii('''
+    ... ...
+    ... .#.
+    ... ...
+    ... ''')
+    >>> g.shape, g.is_free((1, 1)), g.is_free((0, 2))
+    ((3, 3), False, True)
+    >>> [c for c, _ in g.neighbours((0, 0), Moves.EIGHT_NO_CUT)]
+    [(0, 1), (1, 0)]
+    """
+
+    __slots__ = ("_occ", "_tables", "_hash")
+
+    def __init__(self, occupancy: "np.ndarray | Sequence[Sequence[bool]]"):
+        try:
+            arr = np.array(occupancy, dtype=bool, copy=True)
+        except (TypeError, ValueError) as exc:  # ragged lists land here
+            raise ValueError(
+                "an occupancy grid must be a rectangular 2-D array of 0/1 or "
+                f"booleans (all rows the same length): {exc}"
+            ) from None
+        if arr.ndim != 2:
+            raise ValueError(
+                f"an occupancy grid must be 2-D (rows x cols); got {arr.ndim} dimension(s)"
+            )
+        if arr.shape[0] == 0 or arr.shape[1] == 0:
+            raise ValueError("an occupancy grid needs at least one row and one column")
+        arr.setflags(write=False)
+        self._occ = arr
+        self._tables: dict[Moves, NeighbourTable] = {}
+        self._hash: int | None = None
+
+    # -- basic facts -------------------------------------------------------
+    @property
+    def occupancy(self) -> np.ndarray:
+        """The read-only boolean obstacle mask."""
+        return self._occ
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self._occ.shape  # type: ignore[return-value]
+
+    @property
+    def height(self) -> int:
+        return self._occ.shape[0]
+
+    @property
+    def width(self) -> int:
+        return self._occ.shape[1]
+
+    @property
+    def n_cells(self) -> int:
+        return self._occ.size
+
+    @property
+    def n_free(self) -> int:
+        return int(self._occ.size - np.count_nonzero(self._occ))
+
+    def in_bounds(self, cell: Cell) -> bool:
+        r, c = cell
+        return 0 <= r < self.height and 0 <= c < self.width
+
+    def is_free(self, cell: Cell) -> bool:
+        """True when ``cell`` is on the grid and not an obstacle."""
+        return self.in_bounds(cell) and not self._occ[cell[0], cell[1]]
+
+    def index(self, cell: Cell) -> int:
+        """Flat index ``row * width + col`` of a cell."""
+        return cell[0] * self.width + cell[1]
+
+    def cell(self, index: int) -> Cell:
+        """Inverse of :meth:`index`."""
+        r, c = divmod(int(index), self.width)
+        return (r, c)
+
+    def free_cells(self) -> Iterator[Cell]:
+        """Every free cell in row-major order."""
+        for r, c in zip(*np.nonzero(~self._occ)):
+            yield (int(r), int(c))
+
+    # -- moves -------------------------------------------------------------
+    def is_move(self, a: Cell, b: Cell, moves: Moves) -> bool:
+        """True when one step from ``a`` to ``b`` is legal under ``moves``."""
+        dr, dc = b[0] - a[0], b[1] - a[1]
+        if (dr, dc) not in moves.offsets:
+            return False
+        if not (self.is_free(a) and self.is_free(b)):
+            return False
+        if moves is Moves.EIGHT_NO_CUT and dr and dc:
+            return self.is_free((a[0] + dr, a[1])) and self.is_free((a[0], a[1] + dc))
+        return True
+
+    def neighbours(self, cell: Cell, moves: "Moves | str" = Moves.EIGHT) -> list[tuple[Cell, float]]:
+        """The cells one legal step from ``cell`` with the step cost."""
+        moves = Moves.parse(moves)
+        if not self.is_free(cell):
+            return []
+        out = []
+        for dr, dc in moves.offsets:
+            nb = (cell[0] + dr, cell[1] + dc)
+            if self.is_move(cell, nb, moves):
+                out.append((nb, SQRT2 if dr and dc else 1.0))
+        return out
+
+    def neighbour_table(self, moves: "Moves | str" = Moves.EIGHT) -> NeighbourTable:
+        """Flat neighbour table for ``moves``, computed once per grid and rule.
+
+        Every ant and exact planner reads this table instead of testing cells
+        one at a time, which is what makes the lockstep numpy ants possible.
+        """
+        moves = Moves.parse(moves)
+        table = self._tables.get(moves)
+        if table is None:
+            table = self._build_table(moves)
+            self._tables[moves] = table
+        return table
+
+    def _build_table(self, moves: Moves) -> NeighbourTable:
+        h, w = self.shape
+        free = ~self._occ
+        # Pad with one ring of obstacles so every shifted view stays in range.
+        padded = np.zeros((h + 2, w + 2), dtype=bool)
+        padded[1:-1, 1:-1] = free
+        rows, cols = np.indices((h, w))
+        flat = rows * w + cols
+        offsets = moves.offsets
+        index = np.full((h * w, len(offsets)), -1, dtype=np.int64)
+        costs = np.empty(len(offsets))
+        for j, (dr, dc) in enumerate(offsets):
+            ok = free & padded[1 + dr:h + 1 + dr, 1 + dc:w + 1 + dc]
+            if moves is Moves.EIGHT_NO_CUT and dr and dc:
+                ok &= padded[1 + dr:h + 1 + dr, 1:w + 1]
+                ok &= padded[1:h + 1, 1 + dc:w + 1 + dc]
+            index[:, j] = np.where(ok, flat + dr * w + dc, -1).ravel()
+            costs[j] = SQRT2 if dr and dc else 1.0
+        index.setflags(write=False)
+        costs.setflags(write=False)
+        cost_list = costs.tolist()
+        adjacency = [
+            [(j, cost_list[k]) for k, j in enumerate(row) if j >= 0]
+            for row in index.tolist()
+        ]
+        return NeighbourTable(index=index, cost=costs, offsets=offsets, adjacency=adjacency)
+
+    # -- derived grids -----------------------------------------------------
+    def inflate(self, radius: float) -> "Grid":
+        """Grow every obstacle by ``radius`` cells (configuration space).
+
+        A robot of radius R can be planned as a point once every cell whose
+        centre lies within R (Euclidean, centre to centre) of an obstacle
+        centre is an obstacle too (thesis section 4.1). ``radius = 0`` gives
+        the same grid. The border of the grid is not inflated: off-grid is
+        already out of reach.
+
+        Examples
+        --------
+        >>> g = Grid.from_ascii('.....\\n..#..\\n.....')
+        >>> print(g.inflate(1).to_ascii())
+        ..#..
+        .###.
+        ..#..
+        """
+        try:
+            r = float(radius)
+        except (TypeError, ValueError):
+            raise ValueError(f"robot radius must be a number, got {radius!r}") from None
+        if not math.isfinite(r) or r < 0:
+            raise ValueError(f"robot radius must be a finite number >= 0, got {radius!r}")
+        k = int(math.floor(r))
+        if k == 0:
+            return self
+        h, w = self.shape
+        occ = self._occ
+        out = occ.copy()
+        for dr in range(-k, k + 1):
+            for dc in range(-k, k + 1):
+                if dr * dr + dc * dc > r * r or (dr == 0 and dc == 0):
+                    continue
+                # out[r, c] |= occ[r + dr, c + dc] where that cell exists
+                r0, r1 = max(0, -dr), min(h, h - dr)
+                c0, c1 = max(0, -dc), min(w, w - dc)
+                if r0 < r1 and c0 < c1:
+                    out[r0:r1, c0:c1] |= occ[r0 + dr:r1 + dr, c0 + dc:c1 + dc]
+        return Grid(out)
+
+    def with_obstacles(self, cells: Iterable[Cell], value: bool = True) -> "Grid":
+        """A copy with ``cells`` set to obstacle (or to free with ``value=False``)."""
+        occ = self._occ.copy()
+        for r, c in cells:
+            if 0 <= r < self.height and 0 <= c < self.width:
+                occ[r, c] = value
+        return Grid(occ)
+
+    # -- text --------------------------------------------------------------
+    @classmethod
+    def from_ascii(cls, text: str, obstacle: str = "#", free: str = ".") -> "Grid":
+        """Read rows of ``.`` (free) and ``#`` (obstacle); blank lines around are ignored.
+
+        ``S``, ``G`` (start, goal) and ``*`` (path marks, as :meth:`to_ascii` writes
+        them) are read as free cells.
+        """
+        rows = [line.strip() for line in text.strip("\n").splitlines()]
+        rows = [r for r in rows if r]
+        if not rows:
+            raise ValueError("the map is empty: give at least one row of '.' and '#'")
+        width = len(rows[0])
+        occ = []
+        for n, row in enumerate(rows, start=1):
+            if len(row) != width:
+                raise ValueError(
+                    f"map row {n} has {len(row)} cells but row 1 has {width}: "
+                    "every row must be the same length"
+                )
+            bad = set(row) - set(obstacle + free + "SG*")
+            if bad:
+                raise ValueError(
+                    f"map row {n} has unknown character(s) {''.join(sorted(bad))!r}: "
+                    f"use {free!r} for free and {obstacle!r} for obstacle"
+                )
+            occ.append([ch == obstacle for ch in row])
+        return cls(np.array(occ, dtype=bool))
+
+    def to_ascii(self, path: Iterable[Cell] = (), start: Cell | None = None,
+                 goal: Cell | None = None) -> str:
+        """Rows of ``.``/``#``; ``*`` marks path cells, ``S``/``G`` start and goal."""
+        chars = np.where(self._occ, "#", ".").astype("<U1")
+        for r, c in path:
+            chars[r, c] = "*"
+        if start is not None:
+            chars[start] = "S"
+        if goal is not None:
+            chars[goal] = "G"
+        return "\n".join("".join(row) for row in chars)
+
+    # -- value semantics ---------------------------------------------------
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Grid) and np.array_equal(self._occ, other._occ)
+
+    def __hash__(self) -> int:
+        if self._hash is None:
+            self._hash = hash((self.shape, self._occ.tobytes()))
+        return self._hash
+
+    def __repr__(self) -> str:
+        return f"Grid({self.height}x{self.width}, {self.n_cells - self.n_free} obstacle cells)"
+
+
+def as_cell(value: object, what: str = "cell") -> Cell:
+    """Turn a ``(row, col)`` pair (tuple, list, numpy ints) into a tuple of ints.
+
+    Raises
+    ------
+    ValueError
+        Naming ``what`` (``"start"``, ``"goal"``) when the value is not a pair
+        of whole numbers.
+    """
+    try:
+        r, c = value  # type: ignore[misc]
+        ri, ci = int(r), int(c)
+        if ri != r or ci != c:
+            raise ValueError
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{what} must be a (row, col) pair of whole numbers, got {value!r}"
+        ) from None
+    return (ri, ci)
+
+
+def check_cell(grid: Grid, value: object, what: str = "cell") -> Cell:
+    """Validate that ``value`` is a free cell of ``grid`` and return it as a tuple.
+
+    Examples
+    --------
+    >>> g = Grid.from_ascii('.#\\n..')
+    >>> check_cell(g, (0, 1), "start")
+    Traceback (most recent call last):
+    ...
+    ValueError: start (0, 1) is inside an obstacle; choose a free cell ('.' in the map)
+    """
+    cell = as_cell(value, what)
+    if not grid.in_bounds(cell):
+        raise ValueError(
+            f"{what} {cell} is off the grid, which has rows 0..{grid.height - 1} "
+            f"and columns 0..{grid.width - 1}"
+        )
+    if not grid.is_free(cell):
+        raise ValueError(f"{what} {cell} is inside an obstacle; choose a free cell ('.' in the map)")
+    return cell

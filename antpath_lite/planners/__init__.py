@@ -1,0 +1,44 @@
+"""Planners and the registry that maps their names to functions.
+
+Every planner has the signature
+``plan_x(grid, start, goal, *, <params>, moves=..., seed=None, callback=None) -> PlanResult``
+(DESIGN.md). The registry is what the command line, the tests and the
+notebook dropdowns iterate over.
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+from ..results import PlanResult
+from .astar import plan_astar
+from .wavefront import cost_to_goal, plan_wavefront
+
+Planner = Callable[..., PlanResult]
+
+#: Registry name -> planner function. Exact planners first.
+PLANNERS: dict[str, Planner] = {
+    "wavefront": plan_wavefront,
+    "astar": plan_astar,
+}
+
+#: Names of the planners that are guaranteed to return a shortest path.
+EXACT_PLANNERS = ("wavefront", "astar")
+
+
+def register(name: str, planner: Planner) -> None:
+    """Add a planner to the registry (how a new planner joins CLI and tests)."""
+    PLANNERS[name] = planner
+
+
+def get_planner(name: str) -> Planner:
+    """Look a planner up by name, with a helpful error for unknown names."""
+    try:
+        return PLANNERS[name]
+    except KeyError:
+        raise ValueError(
+            f"unknown planner {name!r}; choose one of: {', '.join(PLANNERS)}"
+        ) from None
+
+
+__all__ = ["PLANNERS", "EXACT_PLANNERS", "get_planner", "register", "plan_astar",
+           "plan_wavefront", "cost_to_goal"]

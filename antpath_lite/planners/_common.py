@@ -1,0 +1,52 @@
+"""Input checks and small helpers shared by every planner."""
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+from ..grid import Cell, Grid, Moves, check_cell
+
+
+def prepare(grid: Grid, start: object, goal: object, moves: "Moves | str") -> tuple[Grid, Cell, Cell, Moves]:
+    """Check the common planner arguments and normalise them.
+
+    Raises
+    ------
+    TypeError
+        When ``grid`` is not a :class:`~antpath_lite.grid.Grid`.
+    ValueError
+        When start or goal is off the grid or inside an obstacle, or the move
+        rule is unknown; the message says which and how to fix it.
+    """
+    if not isinstance(grid, Grid):
+        raise TypeError(
+            f"grid must be an antpath_lite Grid, got {type(grid).__name__}; "
+            "wrap an array with Grid(array) or use load_scene(name).grid"
+        )
+    moves = Moves.parse(moves)
+    return grid, check_cell(grid, start, "start"), check_cell(grid, goal, "goal"), moves
+
+
+def check_number(name: str, value: Any, *, low: float | None = None, high: float | None = None,
+                 low_open: bool = False, integer: bool = False) -> Any:
+    """Validate one numeric parameter and return it (as int when ``integer``).
+
+    The error names the parameter, the value and the allowed range, e.g.
+    ``rho must be in (0, 1], got 1.5``.
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    if integer and int(value) != value:
+        raise ValueError(f"{name} must be a whole number, got {value!r}")
+    if not math.isfinite(float(value)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    too_low = low is not None and (value <= low if low_open else value < low)
+    too_high = high is not None and value > high
+    if too_low or too_high:
+        lo = "-inf" if low is None else f"{low:g}"
+        hi = "inf" if high is None else f"{high:g}"
+        bracket = "(" if low_open else "["
+        closing = "]" if high is not None else ")"
+        raise ValueError(f"{name} must be in {bracket}{lo}, {hi}{closing}, got {value!r}")
+    return int(value) if integer else float(value)

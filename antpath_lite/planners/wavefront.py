@@ -1,0 +1,146 @@
+"""The wavefront planner: exact shortest paths and the cost-to-goal field.
+
+The thesis' WF baseline (section 6, "WF-RNA") spreads a wave from the goal
+through the free cells; with step costs 1 and sqrt(2) the wave is
+Dijkstra's algorithm run from the goal. It is complete and optimal, so it is
+the oracle every test of the ant planners compares against.
+"""
+from __future__ import annotations
+
+import heapq
+import math
+import time
+
+import numpy as np
+
+from ..grid import Cell, Grid, Moves
+from ..results import PlanResult
+from ._common import prepare
+
+
+def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
+                 stop_at: Cell | None = None) -> tuple[np.ndarray, int]:
+    """Exact cost from every cell to ``goal`` (``inf`` where unreachable).
+
+    All three move rules are symmetric (a diagonal needs the same two
+    orthogonal cells free in both directions), so the wave from the goal
+    over forward edges gives the cost *to* the goal.
+
+    Parameters
+    ----------
+    stop_at : cell, optional
+        Stop as soon as this cell's cost is final (the rest of the field is
+        then only an upper bound); used when only one path is wanted.
+
+    Returns
+    -------
+    field : numpy.ndarray of float, shape of the grid
+    settled : int
+        How many cells were settled (the work done).
+    """
+    moves = Moves.parse(moves)
+    adjacency = grid.neighbour_table(moves).adjacency
+    n = grid.n_cells
+    dist = [math.inf] * n
+    g = grid.index(goal)
+    target = grid.index(stop_at) if stop_at is not None else -1
+    dist[g] = 0.0
+    heap = [(0.0, g)]
+    done = bytearray(n)
+    settled = 0
+    push, pop = heapq.heappush, heapq.heappop
+    while heap:
+        d, i = pop(heap)
+        if done[i]:
+            continue
+        done[i] = 1
+        settled += 1
+        if i == target:
+            break
+        for j, c in adjacency[i]:
+            nd = d + c
+            if nd < dist[j]:
+                dist[j] = nd
+                push(heap, (nd, j))
+    return np.array(dist).reshape(grid.shape), settled
+
+
+def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = Moves.EIGHT) -> tuple[Cell, ...] | None:
+    """Follow a cost-to-goal field downhill from ``start`` to the goal (cost 0).
+
+    At each cell the next one is the neighbour minimising step cost plus its
+    field value; ties go to the first in compass order, so the result is
+    deterministic.
+    """
+    moves = Moves.parse(moves)
+    table = grid.neighbour_table(moves)
+    flat = field.ravel()
+    i = grid.index(start)
+    if not math.isfinite(flat[i]):
+        return None
+    out = [i]
+    # A shortest path has at most n_cells cells: the cap only guards bugs.
+    for _ in range(grid.n_cells):
+        if flat[i] == 0.0:
+            return tuple(grid.cell(k) for k in out)
+        best, best_val = -1, math.inf
+        for j, c in table.adjacency[i]:
+            v = c + flat[j]
+            if v < best_val - 1e-12:
+                best, best_val = j, v
+        if best < 0:
+            return None
+        i = best
+        out.append(i)
+    raise RuntimeError("wavefront descent did not reach the goal; the field is inconsistent")
+
+
+def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Moves.EIGHT,
+                   full_field: bool = True, seed: int | None = None, callback=None) -> PlanResult:
+    """Exact shortest path by a wave from the goal (Dijkstra, costs 1 and sqrt(2)).
+
+    Parameters
+    ----------
+    grid : Grid
+    start, goal : (row, col)
+    moves : Moves or str
+        ``"4"``, ``"8"`` (default, as in the thesis' experiments) or
+        ``"8-no-cut"``.
+    full_field : bool
+        Spread the wave over the whole grid (default), so ``result.field``
+        is the complete cost-to-goal map for plots. ``False`` stops once the
+        start is reached, which is faster for one query.
+    seed, callback
+        Accepted for the common planner signature; the wavefront is
+        deterministic and has no iterations to report.
+
+    Returns
+    -------
+    PlanResult
+        ``found == False`` with a message when the goal is unreachable.
+
+    Examples
+    --------
+    >>> from antpath_lite.grid import Grid
+    >>> g = Grid.from_ascii('....\\n.##.\\n....')
+    >>> r = plan_wavefront(g, (1, 0), (1, 3))
+    >>> r.found, round(r.length, 3)
+    (True, 3.828)
+    """
+    grid, start, goal, moves = prepare(grid, start, goal, moves)
+    t0 = time.perf_counter()
+    field, settled = cost_to_goal(grid, goal, moves, stop_at=None if full_field else start)
+    path = descend(grid, field, start, moves)
+    seconds = time.perf_counter() - t0
+    length = float(field[start]) if path is not None else math.inf
+    if path is not None:
+        from ..paths import path_length
+        length = path_length(path)
+    message = (f"shortest path of length {length:.2f} ({len(path) - 1} steps)" if path is not None
+               else f"no path: the goal {goal} cannot be reached from the start {start} under the {moves.label} rule")
+    return PlanResult(
+        planner="wavefront", path=path, length=length,
+        params={"moves": moves, "full_field": full_field},
+        field=field, field_name="cost to goal", iterations=1, expanded=settled,
+        seconds=seconds, message=message,
+    )

@@ -1,0 +1,557 @@
+"""Scenes: a grid with a start, a goal and (optionally) moving obstacles.
+
+One human-readable file per scene lives in the top-level ``scenes/`` folder
+(``*.scene``). The format, line by line::
+
+    # comments start with '#' (before the map only)
+    name: free50
+    description: An empty 50 x 50 room.
+    source: Re-creation of the free scene of the thesis (Brno 2014, sec. 6).
+    start: 1, 1
+    goal: 47, 47
+    optimal: 4=92 8=65.053824 8-no-cut=65.053824
+    obstacle: start=10,5 direction=0,1 speed=1 rect=10,0,10,49
+    map:
+    ..........
+    ....##....
+
+Cells are ``row, col``. ``optimal`` lists the exact shortest length for each
+move rule (``none`` where the goal is unreachable); a test recomputes them
+with the wavefront planner. Each ``obstacle`` line is a dynamic obstacle for
+RNA (thesis section 6.2): start cell, direction ``d_row,d_col`` (each -1, 0
+or 1), speed relative to the robot's (robot = 1) and bounding rectangle
+``row0,col0,row1,col1`` (inclusive).
+
+Also read: Moving AI benchmark maps (``.map``) and scenario files
+(``.scen``), and black-and-white images (dark = obstacle).
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from .grid import Cell, Grid, Moves, as_cell, check_cell
+
+#: Where the built-in scene files live (``ANTPATH_LITE_SCENES`` overrides it).
+SCENES_DIR = Path(os.environ.get("ANTPATH_LITE_SCENES",
+                                 Path(__file__).resolve().parent.parent / "scenes"))
+SCENE_SUFFIX = ".scene"
+IMAGE_SUFFIXES = (".png", ".bmp", ".gif", ".jpg", ".jpeg", ".pgm", ".ppm", ".tif", ".tiff")
+
+
+class SceneFormatError(ValueError):
+    """A scene, map or scenario file is malformed: names the file, the line and what was expected."""
+
+    def __init__(self, path: "str | Path", line: int | None, problem: str):
+        self.path, self.line, self.problem = str(path), line, problem
+        where = f"{path}, line {line}" if line is not None else f"{path}"
+        super().__init__(f"{where}: {problem}")
+
+
+@dataclass(frozen=True)
+class DynamicObstacle:
+    """A one-cell obstacle that moves in a straight line (thesis section 6.2).
+
+    Parameters
+    ----------
+    start : (row, col)
+        Where it is at time 0.
+    direction : (d_row, d_col)
+        Each component -1, 0 or 1, not both 0.
+    speed : float
+        Cells per robot time unit, relative to the robot's speed of 1; > 0.
+    rect : (row0, col0, row1, col1)
+        Inclusive bounding rectangle it never leaves; it turns at its border.
+    """
+
+    start: Cell
+    direction: Cell
+    speed: float
+    rect: tuple[int, int, int, int]
+
+    def __post_init__(self):
+        object.__setattr__(self, "start", as_cell(self.start, "obstacle start"))
+        d = as_cell(self.direction, "obstacle direction")
+        if d not in {(a, b) for a in (-1, 0, 1) for b in (-1, 0, 1)} - {(0, 0)}:
+            raise ValueError(
+                f"obstacle direction {d} must have components -1, 0 or 1 and not be (0, 0)"
+            )
+        object.__setattr__(self, "direction", d)
+        try:
+            speed = float(self.speed)
+        except (TypeError, ValueError):
+            raise ValueError(f"obstacle speed must be a number, got {self.speed!r}") from None
+        if not math.isfinite(speed) or speed <= 0:
+            raise ValueError(f"obstacle speed must be > 0 (relative to the robot's 1), got {self.speed!r}")
+        object.__setattr__(self, "speed", speed)
+        try:
+            r0, c0, r1, c1 = (int(v) for v in self.rect)
+        except (TypeError, ValueError):
+            raise ValueError(f"obstacle rect must be four whole numbers row0,col0,row1,col1, got {self.rect!r}") from None
+        if r0 > r1 or c0 > c1:
+            raise ValueError(f"obstacle rect {self.rect} has row0 > row1 or col0 > col1")
+        object.__setattr__(self, "rect", (r0, c0, r1, c1))
+        r, c = self.start
+        if not (r0 <= r <= r1 and c0 <= c <= c1):
+            raise ValueError(
+                f"obstacle start {self.start} lies outside its rectangle {self.rect}; "
+                "move the start inside or widen the rectangle"
+            )
+
+    def check_on(self, grid: Grid) -> None:
+        """Raise ValueError unless the obstacle fits ``grid`` (start free, rect on the grid)."""
+        r0, c0, r1, c1 = self.rect
+        if r0 < 0 or c0 < 0 or r1 >= grid.height or c1 >= grid.width:
+            raise ValueError(
+                f"obstacle rect {self.rect} reaches off the {grid.height}x{grid.width} grid"
+            )
+        if not grid.is_free(self.start):
+            raise ValueError(
+                f"obstacle start {self.start} is inside a wall; a moving obstacle must start on a free cell"
+            )
+
+    def to_line(self) -> str:
+        r, c = self.start
+        return (f"obstacle: start={r},{c} direction={self.direction[0]},{self.direction[1]} "
+                f"speed={self.speed:g} rect={','.join(str(v) for v in self.rect)}")
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A planning problem: grid, start, goal, moving obstacles and where it comes from.
+
+    ``optimal`` maps a move rule's name (``"4"``, ``"8"``, ``"8-no-cut"``) to
+    the exact shortest start-goal length, or ``None`` when unreachable.
+    ``start``/``goal`` may be ``None`` for a bare map (a Moving AI ``.map``).
+    """
+
+    name: str
+    grid: Grid
+    start: Cell | None
+    goal: Cell | None
+    obstacles: tuple[DynamicObstacle, ...] = ()
+    description: str = ""
+    source: str = ""
+    optimal: Mapping[str, float | None] = field(default_factory=dict)
+    path: str | None = None
+
+    def __post_init__(self):
+        if self.start is not None:
+            object.__setattr__(self, "start", check_cell(self.grid, self.start, "start"))
+        if self.goal is not None:
+            object.__setattr__(self, "goal", check_cell(self.grid, self.goal, "goal"))
+        for ob in self.obstacles:
+            ob.check_on(self.grid)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.grid.shape
+
+    def optimal_length(self, moves: "Moves | str" = Moves.EIGHT) -> float | None:
+        """The stated optimal length for a move rule (computed if not stated)."""
+        key = Moves.parse(moves).value
+        if key in self.optimal:
+            return self.optimal[key]
+        return optimal_lengths(self.grid, self.start, self.goal, [Moves.parse(moves)])[key]
+
+    def with_endpoints(self, start: Cell | None = None, goal: Cell | None = None) -> "Scene":
+        """A copy with another start and/or goal (stated optimal lengths dropped)."""
+        return replace(self, start=start if start is not None else self.start,
+                       goal=goal if goal is not None else self.goal, optimal={})
+
+    def __repr__(self) -> str:
+        return (f"Scene({self.name!r}, {self.grid.height}x{self.grid.width}, start={self.start}, "
+                f"goal={self.goal}, {len(self.obstacles)} moving obstacle(s))")
+
+
+def optimal_lengths(grid: Grid, start: Cell | None, goal: Cell | None,
+                    rules: Iterable[Moves] = tuple(Moves)) -> dict[str, float | None]:
+    """Exact shortest start-goal length for each move rule (wavefront)."""
+    from .planners.wavefront import plan_wavefront
+
+    out: dict[str, float | None] = {}
+    if start is None or goal is None:
+        return out
+    for rule in rules:
+        res = plan_wavefront(grid, start, goal, moves=rule, full_field=False)
+        out[rule.value] = res.length if res.found else None
+    return out
+
+
+# -- our scene format ---------------------------------------------------------
+_KEYS = ("name", "description", "source", "start", "goal", "optimal", "obstacle", "map")
+
+
+def _parse_cell(text: str, path, line: int, what: str) -> Cell:
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 2 or not all(re.fullmatch(r"-?\d+", p) for p in parts):
+        raise SceneFormatError(path, line, f"{what} must be 'row, col' (two whole numbers), got {text!r}")
+    return (int(parts[0]), int(parts[1]))
+
+
+def _parse_obstacle(text: str, path, line: int) -> DynamicObstacle:
+    fields = dict(kv.split("=", 1) for kv in text.split() if "=" in kv)
+    needed = ("start", "direction", "speed", "rect")
+    missing = [k for k in needed if k not in fields]
+    if missing:
+        raise SceneFormatError(
+            path, line,
+            f"obstacle line lacks {', '.join(missing)}; expected "
+            "'obstacle: start=R,C direction=DR,DC speed=S rect=R0,C0,R1,C1'")
+    try:
+        start = tuple(int(v) for v in fields["start"].split(","))
+        direction = tuple(int(v) for v in fields["direction"].split(","))
+        rect = tuple(int(v) for v in fields["rect"].split(","))
+        speed = float(fields["speed"])
+        if len(start) != 2 or len(direction) != 2 or len(rect) != 4:
+            raise ValueError("start and direction take 2 numbers, rect takes 4")
+        return DynamicObstacle(start, direction, speed, rect)  # type: ignore[arg-type]
+    except ValueError as exc:
+        raise SceneFormatError(path, line, f"bad obstacle: {exc}") from None
+
+
+def parse_scene(text: str, path: "str | Path" = "<scene>") -> Scene:
+    """Parse the text of a ``.scene`` file (format in the module docstring)."""
+    header: dict[str, tuple[str, int]] = {}
+    obstacles: list[tuple[str, int]] = []
+    rows: list[tuple[str, int]] = []
+    in_map = False
+    for n, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if in_map:
+            # Inside the map '#' is an obstacle, not a comment: every non-blank line is a row.
+            if line:
+                rows.append((line, n))
+            continue
+        if not line or line.startswith("#"):
+            continue
+        key, sep, value = line.partition(":")
+        key = key.strip().lower()
+        if not sep or key not in _KEYS:
+            raise SceneFormatError(
+                path, n, f"expected 'key: value' with key one of {', '.join(_KEYS)}; got {line[:40]!r}")
+        value = value.strip()
+        if key == "map":
+            in_map = True
+        elif key == "obstacle":
+            obstacles.append((value, n))
+        elif key in header:
+            raise SceneFormatError(path, n, f"{key!r} is given twice (first on line {header[key][1]})")
+        else:
+            header[key] = (value, n)
+    if not in_map:
+        raise SceneFormatError(path, None, "no 'map:' line: the grid rows must follow a line 'map:'")
+    if not rows:
+        raise SceneFormatError(path, None, "the map is empty: put rows of '.' and '#' after 'map:'")
+    width = len(rows[0][0])
+    for row, n in rows:
+        if len(row) != width:
+            raise SceneFormatError(path, n, f"map row has {len(row)} cells, expected {width} like the first row")
+        bad = set(row) - set(".#")
+        if bad:
+            raise SceneFormatError(path, n, f"unknown map character(s) {''.join(sorted(bad))!r}; use '.' free and '#' obstacle")
+    grid = Grid(np.array([[ch == "#" for ch in row] for row, _ in rows], dtype=bool))
+    cells = {}
+    for key in ("start", "goal"):
+        if key not in header:
+            raise SceneFormatError(path, None, f"no '{key}: row, col' line")
+        value, n = header[key]
+        cell = _parse_cell(value, path, n, key)
+        try:
+            cells[key] = check_cell(grid, cell, key)
+        except ValueError as exc:
+            raise SceneFormatError(path, n, str(exc)) from None
+    optimal: dict[str, float | None] = {}
+    if "optimal" in header:
+        value, n = header["optimal"]
+        for item in value.split():
+            rule, eq, number = item.partition("=")
+            try:
+                rule_name = Moves.parse(rule).value
+                optimal[rule_name] = None if number.lower() == "none" else float(number)
+                if not eq:
+                    raise ValueError
+            except ValueError:
+                raise SceneFormatError(
+                    path, n, f"bad optimal entry {item!r}; expected e.g. '8=65.053824' or '4=none'") from None
+    parsed_obstacles = []
+    for value, n in obstacles:
+        ob = _parse_obstacle(value, path, n)
+        try:
+            ob.check_on(grid)
+        except ValueError as exc:
+            raise SceneFormatError(path, n, str(exc)) from None
+        parsed_obstacles.append(ob)
+    name = header.get("name", (Path(str(path)).stem, 0))[0]
+    return Scene(name=name, grid=grid, start=cells["start"], goal=cells["goal"],
+                 obstacles=tuple(parsed_obstacles),
+                 description=header.get("description", ("", 0))[0],
+                 source=header.get("source", ("", 0))[0], optimal=optimal,
+                 path=str(path))
+
+
+def format_scene(scene: Scene, with_optimal: bool = True) -> str:
+    """The ``.scene`` text of a scene (inverse of :func:`parse_scene`)."""
+    if scene.start is None or scene.goal is None:
+        raise ValueError("a scene file needs a start and a goal; set them with scene.with_endpoints(start, goal)")
+    lines = ["# antpath_lite scene: rows of '.' (free) and '#' (obstacle); cells are row, col",
+             f"name: {scene.name}"]
+    if scene.description:
+        lines.append(f"description: {scene.description}")
+    if scene.source:
+        lines.append(f"source: {scene.source}")
+    lines += [f"start: {scene.start[0]}, {scene.start[1]}", f"goal: {scene.goal[0]}, {scene.goal[1]}"]
+    if with_optimal:
+        opt = dict(scene.optimal) or optimal_lengths(scene.grid, scene.start, scene.goal)
+        lines.append("optimal: " + " ".join(
+            f"{k}={'none' if v is None else format(v, '.6f')}" for k, v in opt.items()))
+    lines += [ob.to_line() for ob in scene.obstacles]
+    lines.append("map:")
+    lines.append(scene.grid.to_ascii())
+    return "\n".join(lines) + "\n"
+
+
+def save_scene(scene: Scene, path: "str | Path", *, overwrite: bool = False) -> Path:
+    """Write a scene file; refuses to replace an existing file unless ``overwrite=True``.
+
+    The optimal lengths are recomputed when the scene states none, so a saved
+    file always carries them.
+    """
+    path = Path(path)
+    if path.suffix == "":
+        path = path.with_suffix(SCENE_SUFFIX)
+    if path.exists() and not overwrite:
+        raise FileExistsError(
+            f"{path} already exists; pass overwrite=True to replace it, or choose another name")
+    path.write_text(format_scene(scene))
+    return path
+
+
+# -- Moving AI benchmark format -------------------------------------------------
+#: Passable terrain of the Moving AI format: '.' and 'G' are ground, 'S' swamp
+#: (passable from ground). '@' and 'O' are out of bounds, 'T' trees; 'W' water
+#: cannot be entered from ground, so on a boolean grid it is an obstacle.
+MOVINGAI_PASSABLE = frozenset(".GS")
+MOVINGAI_BLOCKED = frozenset("@OTW")
+
+
+def read_movingai_map(path: "str | Path") -> Grid:
+    """Read a Moving AI ``.map`` file (``type octile``, ``height``, ``width``, ``map``, rows)."""
+    path = Path(path)
+    try:
+        lines = path.read_text().splitlines()
+    except OSError as exc:
+        raise FileNotFoundError(f"cannot read map file {path}: {exc.strerror}") from None
+    header: dict[str, str] = {}
+    i = 0
+    while i < len(lines) and lines[i].strip().lower() != "map":
+        parts = lines[i].split()
+        if len(parts) == 2:
+            header[parts[0].lower()] = parts[1]
+        elif lines[i].strip():
+            raise SceneFormatError(path, i + 1, f"expected 'type', 'height', 'width' or 'map', got {lines[i][:40]!r}")
+        i += 1
+    if i == len(lines):
+        raise SceneFormatError(path, None, "no 'map' line; a Moving AI map has 'type', 'height', 'width', then 'map'")
+    try:
+        height, width = int(header["height"]), int(header["width"])
+    except (KeyError, ValueError):
+        raise SceneFormatError(path, None, "the header needs 'height N' and 'width N' with whole numbers") from None
+    rows = lines[i + 1:i + 1 + height]
+    if len(rows) < height:
+        raise SceneFormatError(path, len(lines), f"the header says height {height} but only {len(rows)} rows follow")
+    occ = np.zeros((height, width), dtype=bool)
+    allowed = MOVINGAI_PASSABLE | MOVINGAI_BLOCKED
+    for r, row in enumerate(rows):
+        row = row.rstrip("\r\n")
+        if len(row) != width:
+            raise SceneFormatError(path, i + 2 + r, f"row has {len(row)} cells, the header says width {width}")
+        bad = set(row) - allowed
+        if bad:
+            raise SceneFormatError(path, i + 2 + r, f"unknown terrain {''.join(sorted(bad))!r}; expected one of . G S @ O T W")
+        occ[r] = [ch in MOVINGAI_BLOCKED for ch in row]
+    return Grid(occ)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One line of a Moving AI ``.scen`` file, converted to ``(row, col)`` cells."""
+
+    bucket: int
+    map_name: str
+    width: int
+    height: int
+    start: Cell
+    goal: Cell
+    optimal: float
+
+
+def read_movingai_scen(path: "str | Path") -> list[Scenario]:
+    """Read a Moving AI scenario file (``version 1`` then tab-separated lines).
+
+    The format gives ``x`` (column) before ``y`` (row); they are swapped here
+    at the border, so everything inside the package stays ``(row, col)``.
+    """
+    path = Path(path)
+    try:
+        lines = path.read_text().splitlines()
+    except OSError as exc:
+        raise FileNotFoundError(f"cannot read scenario file {path}: {exc.strerror}") from None
+    out = []
+    for n, line in enumerate(lines, start=1):
+        if not line.strip() or line.lower().startswith("version"):
+            continue
+        parts = line.split("\t") if "\t" in line else line.split()
+        if len(parts) != 9:
+            raise SceneFormatError(
+                path, n, "expected 9 fields: bucket, map, width, height, start x, start y, goal x, goal y, optimal")
+        try:
+            bucket, w, h = int(parts[0]), int(parts[2]), int(parts[3])
+            sx, sy, gx, gy = (int(v) for v in parts[4:8])
+            opt = float(parts[8])
+        except ValueError:
+            raise SceneFormatError(path, n, "bucket, sizes and coordinates must be whole numbers, optimal a number") from None
+        out.append(Scenario(bucket, parts[1], w, h, (sy, sx), (gy, gx), opt))
+    return out
+
+
+def find_scen_map(scen_path: "str | Path", map_name: str) -> Path:
+    """The map of a scenario file: found beside it by file name."""
+    scen_path = Path(scen_path)
+    base = Path(map_name).name
+    candidates = [scen_path.parent / base, scen_path.parent / map_name,
+                  scen_path.with_suffix("") if scen_path.name.endswith(".map.scen") else None]
+    for c in candidates:
+        if c is not None and c.is_file():
+            return c
+    raise FileNotFoundError(
+        f"the map {base!r} named in {scen_path} was not found beside it; put {base} in {scen_path.parent}")
+
+
+# -- images -----------------------------------------------------------------
+def read_image_grid(path: "str | Path", threshold: float = 0.5) -> Grid:
+    """Read a black-and-white image: dark pixels (luminance < threshold) are obstacles."""
+    path = Path(path)
+    try:
+        from PIL import Image  # Pillow arrives with matplotlib
+        with Image.open(path) as im:
+            gray = np.asarray(im.convert("L"), dtype=float) / 255.0
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no image file {path}") from None
+    except Exception as exc:  # Pillow raises several types for a bad image
+        raise SceneFormatError(path, None, f"cannot read it as an image ({exc})") from None
+    return Grid(gray < threshold)
+
+
+# -- finding and listing --------------------------------------------------------
+def list_scenes(directory: "str | Path | None" = None) -> list[str]:
+    """Names of the built-in scenes (the ``*.scene`` files in ``scenes/``), sorted."""
+    d = Path(directory) if directory is not None else SCENES_DIR
+    return sorted(p.stem for p in d.glob(f"*{SCENE_SUFFIX}"))
+
+
+def load_scene(name_or_path: "str | Path", *, start: Cell | None = None,
+               goal: Cell | None = None) -> Scene:
+    """Load a built-in scene by name, or a file by path.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A built-in name (see :func:`list_scenes`), or a path to a ``.scene``
+        file, a Moving AI ``.map`` or a black-and-white image.
+    start, goal : (row, col), optional
+        Override (or, for a bare map or image, supply) the endpoints.
+
+    Raises
+    ------
+    FileNotFoundError
+        Neither a built-in name nor an existing file; lists the names.
+    SceneFormatError
+        The file is malformed; says which line and what was expected.
+
+    Examples
+    --------
+    >>> s = load_scene("free50")
+    >>> s.shape, s.start, s.goal
+    ((50, 50), (1, 1), (47, 47))
+    """
+    text = str(name_or_path)
+    p = Path(text)
+    builtin = SCENES_DIR / f"{text}{SCENE_SUFFIX}"
+    if not p.is_file() and builtin.is_file():
+        p = builtin
+    if not p.is_file():
+        raise FileNotFoundError(
+            f"no scene called {text!r}: not a built-in scene ({', '.join(list_scenes())}) "
+            "and no such file")
+    suffix = p.suffix.lower()
+    if suffix == ".map":
+        scene = Scene(name=p.stem, grid=read_movingai_map(p), start=None, goal=None,
+                      source=f"Moving AI benchmark map {p.name}", path=str(p))
+    elif suffix in IMAGE_SUFFIXES:
+        scene = Scene(name=p.stem, grid=read_image_grid(p), start=None, goal=None,
+                      source=f"image {p.name}", path=str(p))
+    else:
+        try:
+            text_content = p.read_text()
+        except UnicodeDecodeError:
+            raise SceneFormatError(p, None, "not a text file; a scene file is plain text (see scenes/README)") from None
+        scene = parse_scene(text_content, p)
+    if start is not None or goal is not None:
+        scene = scene.with_endpoints(start, goal)
+    return scene
+
+
+# -- generators -------------------------------------------------------------------
+def random_scene(size: "int | tuple[int, int]" = 30, density: float = 0.25, seed: int | None = 0,
+                 *, start: Cell | None = None, goal: Cell | None = None,
+                 moves: "Moves | str" = Moves.EIGHT, ensure_path: bool = True,
+                 max_tries: int = 100) -> Scene:
+    """A random scene: each cell an obstacle with probability ``density``.
+
+    Start and goal default to the top-left and bottom-right corners and are
+    kept free. With ``ensure_path`` the generator draws again (same seeded
+    generator, so still reproducible) until the goal is reachable under
+    ``moves``, at most ``max_tries`` times.
+
+    Examples
+    --------
+    >>> s = random_scene(20, 0.3, seed=1)
+    >>> s.shape, s.optimal["8"] is not None
+    ((20, 20), True)
+    """
+    if isinstance(size, (tuple, list)):
+        h, w = (int(v) for v in size)
+    else:
+        h = w = int(size)
+    if h < 2 or w < 2:
+        raise ValueError(f"a random scene needs at least 2 x 2 cells, got {h} x {w}")
+    if not (0.0 <= float(density) < 1.0):
+        raise ValueError(f"density must be in [0, 1), got {density!r}")
+    moves = Moves.parse(moves)
+    start = as_cell(start, "start") if start is not None else (0, 0)
+    goal = as_cell(goal, "goal") if goal is not None else (h - 1, w - 1)
+    rng = np.random.default_rng(seed)
+    from .planners.wavefront import plan_wavefront
+
+    for _ in range(max(1, int(max_tries))):
+        occ = rng.random((h, w)) < density
+        for cell in (start, goal):
+            if not (0 <= cell[0] < h and 0 <= cell[1] < w):
+                raise ValueError(f"cell {cell} is off the {h}x{w} grid")
+            occ[cell] = False
+        grid = Grid(occ)
+        if not ensure_path or plan_wavefront(grid, start, goal, moves=moves, full_field=False).found:
+            break
+    else:
+        raise ValueError(
+            f"no connected random scene in {max_tries} tries at density {density}; lower the density")
+    return Scene(name=f"random_{h}x{w}_d{density:g}_s{seed}", grid=grid, start=start, goal=goal,
+                 description=f"Random {h} x {w} scene, obstacle density {density:g}, seed {seed}.",
+                 source="antpath_lite.random_scene", optimal=optimal_lengths(grid, start, goal))
