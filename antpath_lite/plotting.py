@@ -91,6 +91,8 @@ def draw_path(ax, path: Sequence[Cell], *, label: str | None = None, colour: str
               linewidth: float = 2.8, style: str = "-", alpha: float = 1.0, zorder: int = 4):
     """One path as a polyline through the cell centres."""
     if path is None or len(path) == 0:
+        if label:  # keep the legend honest: "no path" is a result too
+            ax.plot([], [], style, color=colour or PATH_COLOURS[0], linewidth=linewidth, label=label)
         return ax
     arr = np.asarray(path)
     ax.plot(arr[:, 1], arr[:, 0], style, color=colour or PATH_COLOURS[0], linewidth=linewidth,

@@ -1,0 +1,143 @@
+"""Composite figures of the notebooks: run package functions, then draw them.
+
+Each function returns ``(figure, summary)`` where ``summary`` is the
+one-line text printed under the figure; the widget explorers call these
+same functions, so what the tests check is what the sliders show.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .grid import Grid, Moves
+from .plotting import PATH_COLOURS, draw_endpoints, draw_grid, draw_path, plot_scene
+from .scenes import Scene, list_scenes, load_scene
+
+
+def _subplots(n: int, width: float = 5.2, height: float = 5.0, nrows: int = 1):
+    import matplotlib.pyplot as plt
+
+    ncols = math.ceil(n / nrows)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, height * nrows), layout="constrained",
+                             squeeze=False)
+    return fig, list(axes.ravel())
+
+
+def exact_comparison_figure(scene: "str | Scene" = "closed50", moves: str = "8", radius: float = 0.0):
+    """Wavefront cost-to-goal field beside the A* path, after inflating by ``radius``.
+
+    Returns
+    -------
+    (Figure, str)
+        The summary gives both lengths, A*'s expansions and the inflation.
+    """
+    from .planners import plan_astar, plan_wavefront
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    moves = Moves.parse(moves)
+    grid = sc.grid.inflate(radius)
+    fig, (ax0, ax1) = _subplots(2, width=5.6)
+    blocked = [name for name, cell in (("start", sc.start), ("goal", sc.goal)) if not grid.is_free(cell)]
+    if blocked:
+        draw_grid(grid, ax0)
+        draw_endpoints(ax0, sc.start, sc.goal)
+        draw_grid(grid, ax1)
+        ax0.set_title(f"{sc.name}, inflated by R = {radius:g}")
+        return fig, (f"with R = {radius:g} the {' and '.join(blocked)} lie inside an inflated obstacle: "
+                     "a robot that wide does not fit there")
+    wf = plan_wavefront(grid, sc.start, sc.goal, moves=moves)
+    a = plan_astar(grid, sc.start, sc.goal, moves=moves)
+    plot_scene(grid, ax0, paths={"A*": a}, start=sc.start, goal=sc.goal,
+               title=f"{sc.name}: A* ({moves.value}), R = {radius:g}", legend=False)
+    if radius > 0:
+        draw_inflation(ax0, sc.grid, grid)
+    ax0.legend(loc="lower left", fontsize=9, framealpha=0.9)
+    plot_scene(grid, ax1, paths={"wavefront": wf}, field=wf.field, field_label="cost to goal",
+               start=sc.start, goal=sc.goal, title="wavefront: cost to goal", legend=False)
+    if wf.found:
+        summary = (f"wavefront {wf.length:.2f}, A* {a.length:.2f} (equal: {math.isclose(wf.length, a.length)}), "
+                   f"A* expanded {a.expanded} of {grid.n_free} free cells")
+    else:
+        summary = (f"no path: a robot of radius {radius:g} no longer fits through the narrowest passage "
+                   f"({moves.value} moves); try a smaller R")
+    return fig, summary
+
+
+def draw_inflation(ax, original: Grid, inflated: Grid):
+    """Shade the cells that inflation added (orange), so the grown margin is visible."""
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    extra = np.ma.masked_where(~(inflated.occupancy & ~original.occupancy), np.ones(original.shape))
+    h, w = original.shape
+    ax.imshow(extra, cmap=ListedColormap([PATH_COLOURS[1]]), alpha=0.75, interpolation="nearest",
+              extent=(-0.5, w - 0.5, h - 0.5, -0.5), zorder=2)
+    ax.add_artist(ax.legend(handles=[Patch(color=PATH_COLOURS[1], alpha=0.75, label="added by inflation")],
+                            loc="upper right", fontsize=9))
+    return ax
+
+
+def gallery_figure(names=None, ncols: int = 5, moves: str = "8"):
+    """Every scene of the library with its shortest path (A*) and optimal length."""
+    from .planners import plan_astar
+
+    names = list(names) if names is not None else list_scenes()
+    nrows = math.ceil(len(names) / ncols)
+    fig, axes = _subplots(len(names), width=3.2, height=3.4, nrows=nrows)
+    for ax, name in zip(axes, names):
+        sc = load_scene(name)
+        res = plan_astar(sc.grid, sc.start, sc.goal, moves=moves)
+        plot_scene(sc, ax, paths={"": res}, legend=False, title=f"{name}\noptimal {res.length:.2f}")
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+        ax.tick_params(labelsize=7)
+    for ax in axes[len(names):]:
+        ax.axis("off")
+    return fig, f"{len(names)} scenes"
+
+
+def move_rules_figure(grid: Grid | None = None, start=(0, 0), goal=None):
+    """The same small map under the three move rules: where corner cutting matters."""
+    from .planners import plan_astar
+
+    if grid is None:
+        grid = Grid.from_ascii("""
+            ..........
+            ..........
+            ...#......
+            ....#.....
+            .....#....
+            ......#...
+            ..........
+            ..........
+        """)
+        goal = (7, 9) if goal is None else goal
+    goal = goal if goal is not None else (grid.height - 1, grid.width - 1)
+    fig, axes = _subplots(3, width=4.2, height=3.8)
+    parts = []
+    for ax, moves in zip(axes, Moves):
+        res = plan_astar(grid, start, goal, moves=moves)
+        draw_grid(grid, ax, gridlines=True)
+        draw_path(ax, res.path, colour=PATH_COLOURS[0])
+        draw_endpoints(ax, start, goal, size=11)
+        ax.set_title(f"{moves.label}\nlength {res.length:.2f}", fontsize=11)
+        parts.append(f"{moves.value}: {res.length:.2f}")
+    return fig, "shortest lengths " + ", ".join(parts)
+
+
+def inflation_figure(scene: "str | Scene" = "rooms41", radii=(0, 1, 2)):
+    """Configuration space: the same scene inflated by growing robot radii."""
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    fig, axes = _subplots(len(radii), width=4.2, height=4.2)
+    parts = []
+    for ax, r in zip(axes, radii):
+        g = sc.grid.inflate(r)
+        draw_grid(sc.grid, ax)
+        if r > 0:
+            draw_inflation(ax, sc.grid, g)
+        draw_endpoints(ax, sc.start, sc.goal, size=10)
+        free = 100.0 * g.n_free / g.n_cells
+        ax.set_title(f"R = {r}: {free:.0f}% free")
+        parts.append(f"R={r}: {g.n_free} free cells")
+    return fig, ", ".join(parts)

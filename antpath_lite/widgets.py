@@ -1,0 +1,136 @@
+"""All ipywidgets code: the sliders and dropdowns of the notebooks.
+
+Each notebook explorer is an :class:`Explorer`: a few controls, one drawing
+function from this package that returns ``(figure, summary)``, and an
+Output widget that shows the figure and a one-line summary. The drawing
+functions are plain functions, so the tests call them directly and also
+drive the explorer by setting a control's ``value`` (DESIGN.md, "Widgets
+without a browser").
+"""
+from __future__ import annotations
+
+import time
+from typing import Any, Callable, Mapping
+
+import ipywidgets as widgets
+from IPython.display import display
+
+from .grid import Moves
+from .scenes import list_scenes
+
+DrawFunction = Callable[..., "tuple[Any, str]"]
+
+
+class Explorer:
+    """Controls + a drawing function + an output area, redrawn on every change.
+
+    Parameters
+    ----------
+    draw : callable
+        ``draw(**values) -> (figure, summary)``; ``values`` are the current
+        control values by name. The figure is shown and then closed, the
+        summary printed under it.
+    controls : mapping name -> ipywidgets control
+    columns : int
+        How many controls per row.
+
+    Attributes
+    ----------
+    summary : str
+        The last printed summary (what tests and the browser test check).
+    seconds : float
+        Time of the last redraw (the benchmark's slider latency).
+    redraws : int
+        How many times the figure was drawn.
+    """
+
+    def __init__(self, draw: DrawFunction, controls: Mapping[str, widgets.Widget], columns: int = 3):
+        self.draw = draw
+        self.controls = dict(controls)
+        self.output = widgets.Output()
+        self.summary = ""
+        self.seconds = 0.0
+        self.redraws = 0
+        self.error: str | None = None
+        items = list(self.controls.values())
+        rows = [widgets.HBox(items[i:i + columns]) for i in range(0, len(items), columns)]
+        self.widget = widgets.VBox(rows + [self.output])
+        for control in items:
+            control.observe(self._changed, names="value")
+        self.update()
+
+    def values(self) -> dict[str, Any]:
+        return {name: c.value for name, c in self.controls.items()}
+
+    def _changed(self, change) -> None:
+        self.update()
+
+    def update(self) -> None:
+        """Redraw with the current values (called on every control change)."""
+        import matplotlib.pyplot as plt
+
+        t0 = time.perf_counter()
+        with self.output:
+            self.output.clear_output(wait=True)
+            try:
+                fig, summary = self.draw(**self.values())
+                self.error = None
+            except ValueError as exc:  # a combination of settings that cannot run: say so
+                fig, summary = None, f"cannot run with these settings: {exc}"
+                self.error = str(exc)
+            if fig is not None:
+                display(fig)
+                plt.close(fig)
+            print(summary)
+        self.summary = summary
+        self.redraws += 1
+        self.seconds = time.perf_counter() - t0
+
+    def _ipython_display_(self) -> None:
+        display(self.widget)
+
+
+# -- control factories (consistent look across notebooks) ---------------------------
+_STYLE = {"description_width": "initial"}
+_LAYOUT = widgets.Layout(width="300px")
+
+
+def slider(description: str, value: float, low: float, high: float, step: float) -> widgets.Widget:
+    """A float slider with continuous_update off, so dragging redraws once on release."""
+    return widgets.FloatSlider(value=value, min=low, max=high, step=step, description=description,
+                               continuous_update=False, style=_STYLE, layout=_LAYOUT)
+
+
+def int_slider(description: str, value: int, low: int, high: int, step: int = 1) -> widgets.Widget:
+    return widgets.IntSlider(value=value, min=low, max=high, step=step, description=description,
+                             continuous_update=False, style=_STYLE, layout=_LAYOUT)
+
+
+def dropdown(description: str, options, value) -> widgets.Widget:
+    return widgets.Dropdown(options=options, value=value, description=description, style=_STYLE,
+                            layout=_LAYOUT)
+
+
+def moves_dropdown(value: str = "8") -> widgets.Widget:
+    return dropdown("move rule", [(m.label, m.value) for m in Moves], value)
+
+
+def scene_dropdown(value: str = "closed50", static_only: bool = False) -> widgets.Widget:
+    from .scenes import load_scene
+
+    names = list_scenes()
+    if static_only:
+        names = [n for n in names if not load_scene(n).obstacles]
+    return dropdown("scene", names, value)
+
+
+# -- notebook 01 ---------------------------------------------------------------------
+def scene_explorer(scene: str = "closed50", moves: str = "8", radius: float = 0.0) -> Explorer:
+    """Scene, move rule and robot radius -> wavefront field and A* path (notebook 01)."""
+    from .figures import exact_comparison_figure
+
+    return Explorer(exact_comparison_figure, {
+        "scene": scene_dropdown(scene, static_only=True),
+        "moves": moves_dropdown(moves),
+        "radius": slider("robot radius R", radius, 0.0, 3.0, 0.5),
+    })

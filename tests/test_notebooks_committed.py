@@ -1,0 +1,43 @@
+"""The committed notebooks are executed, thin, and import only the installed package.
+
+nbval (run on notebooks/ by the test command) re-runs every cell; this module
+checks what nbval cannot: a notebook committed with cleared outputs would pass
+nbval silently.
+"""
+import json
+from pathlib import Path
+
+import pytest
+
+NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("*.ipynb"))
+
+
+def test_the_collection_starts_with_00_start_here():
+    names = [p.name for p in NOTEBOOKS]
+    assert names and names[0] == "00_start_here.ipynb"
+    for name in names:
+        assert name[:2].isdigit() and name[2] == "_" and name == name.lower()
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_code_cell_was_executed_in_order(path):
+    nb = json.loads(path.read_text())
+    counts = [c.get("execution_count") for c in nb["cells"]
+              if c["cell_type"] == "code" and "".join(c["source"]).strip()]
+    assert counts and None not in counts, f"{path.name} has unexecuted cells: re-run python .ci/nbtools.py"
+    assert counts == sorted(counts), f"{path.name} was executed out of order"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_notebooks_stay_thin_and_self_contained(path):
+    nb = json.loads(path.read_text())
+    code = ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+    joined = "\n".join(code)
+    for banned in ("!pip", "%pip", "sys.path", "urllib", "requests."):
+        assert banned not in joined, f"{path.name} uses {banned}"
+    assert "antpath_lite" in code[0], "the first code cell imports the package"
+    longest = max(len(c.strip().splitlines()) for c in code)
+    assert longest <= 15, f"{path.name} has a {longest}-line cell: move that logic into the package"
+    errors = [o for c in nb["cells"] if c["cell_type"] == "code" for o in c.get("outputs", [])
+              if o.get("output_type") == "error"]
+    assert not errors, f"{path.name} was committed with an error output"

@@ -1,0 +1,64 @@
+"""Explorers driven without a browser: set a control, check the redraw changed something."""
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from antpath_lite.figures import (exact_comparison_figure, gallery_figure, inflation_figure,
+                                  move_rules_figure)
+from antpath_lite.plotting import draw_field, draw_window, plot_history, plot_scene, save_figure
+from antpath_lite.scenes import load_scene
+from antpath_lite.widgets import Explorer, int_slider, scene_explorer
+
+
+def test_scene_explorer_redraws_on_each_control():
+    ex = scene_explorer(scene="closed50", moves="8", radius=0.0)
+    first = ex.summary
+    assert ex.redraws == 1 and "wavefront 130.33, A* 130.33" in first
+    ex.controls["moves"].value = "4"
+    assert ex.redraws == 2 and "wavefront 152.00" in ex.summary
+    ex.controls["scene"].value = "rooms41"
+    ex.controls["radius"].value = 1.0
+    assert "no path" in ex.summary and "radius 1" in ex.summary
+    ex.controls["radius"].value = 0.0
+    assert "A* " in ex.summary and ex.summary != first
+
+
+def test_explorer_reports_bad_settings_instead_of_crashing():
+    def draw(n):
+        if n < 0:
+            raise ValueError("n must be >= 0")
+        fig, ax = plt.subplots()
+        return fig, f"n = {n}"
+
+    ex = Explorer(draw, {"n": int_slider("n", 1, -2, 3)})
+    assert ex.summary == "n = 1"
+    ex.controls["n"].value = -1
+    assert "cannot run with these settings: n must be >= 0" in ex.summary
+
+
+def test_figures_draw_and_summaries_carry_numbers(tmp_path):
+    for fig, summary in (exact_comparison_figure("open50", "8-no-cut", 0.0), gallery_figure(),
+                         move_rules_figure(), inflation_figure()):
+        assert fig.axes and summary
+        path = save_figure(fig, tmp_path / "f.png")
+        assert (tmp_path / "f.png").stat().st_size > 5000
+        plt.close(fig)
+    _, summary = move_rules_figure()
+    assert "4: 16.00" in summary and "8: 11.90" in summary
+
+
+def test_start_inside_inflated_obstacle_is_explained():
+    fig, summary = exact_comparison_figure("rooms41", "8", 3.0)  # start is 3 cells from two walls
+    plt.close(fig)
+    assert "the start and goal lie inside an inflated obstacle" in summary
+
+
+def test_plot_primitives_return_axes_and_label_lengths():
+    s = load_scene("dynamic_crossing")
+    ax = plot_scene(s, paths={"a": [(2, 2), (3, 3)], "b": None})
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "a (1.41)" in labels and "b: no path" in labels and "moving obstacle" in labels
+    ax2 = draw_field(s.grid, np.arange(900.0).reshape(30, 30), label="x", log=True)
+    draw_window(ax2, (5, 5), 3)
+    assert ax2.patches
+    plt.close("all")
