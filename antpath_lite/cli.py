@@ -163,6 +163,32 @@ def cmd_scen(args) -> int:
     return 0
 
 
+def cmd_experiments(args) -> int:
+    from .experiments import report_markdown, run_table, table_ids
+
+    if args.list:
+        from .experiments import TABLES
+        for t in table_ids():
+            print(f"{t:<5} {TABLES[t].title}")
+        return 0
+    if args.runs is not None and args.runs < 1:
+        raise UserError(f"--runs must be >= 1, got {args.runs}")
+    out = _check_out(args.out, args.force)
+    ids = table_ids() if args.all else args.table
+    if not ids:
+        raise UserError("name a table with --table 6.4 (repeatable), or use --all; --list shows them")
+    unknown = [t for t in ids if t not in table_ids()]
+    if unknown:
+        raise UserError(f"unknown table {unknown[0]!r}; choose one of {', '.join(table_ids())}")
+    tables = [run_table(t, args.runs, args.seed, progress=not args.quiet) for t in ids]
+    text = report_markdown(tables)
+    print(text)
+    if out is not None:
+        out.write_text(text)
+        print(f"report written to {out}", file=sys.stderr)
+    return 0
+
+
 # -- parser -------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m antpath_lite",
@@ -194,6 +220,17 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--limit", type=int, help="run only the first N scenarios")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=cmd_scen)
+
+    s = sub.add_parser("experiments", help="re-run the thesis' experiment tables (Markdown out)")
+    s.add_argument("--table", action="append", help="table id such as 6.4 (repeatable)")
+    s.add_argument("--all", action="store_true", help="every table")
+    s.add_argument("--list", action="store_true", help="list the tables")
+    s.add_argument("--runs", type=int, help="runs per row (default: the thesis' count)")
+    s.add_argument("--seed", type=int, default=0, help="first seed (run i uses seed + i)")
+    s.add_argument("--out", help="also write the Markdown report to this file")
+    s.add_argument("--force", action="store_true", help="replace an existing --out file")
+    s.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    s.set_defaults(func=cmd_experiments)
     return p
 
 

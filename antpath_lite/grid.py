@@ -114,12 +114,15 @@ class NeighbourTable:
     adjacency : list of list of (int, float)
         The same information as Python lists, for the heap-based planners
         where list access beats numpy indexing.
+    neighbours : list of list of int
+        Only the neighbour indices, for the scout ants' inner loop.
     """
 
     index: np.ndarray
     cost: np.ndarray
     offsets: tuple[Cell, ...]
     adjacency: list
+    neighbours: list
 
 
 class Grid:
@@ -275,7 +278,9 @@ class Grid:
             [(j, cost_list[k]) for k, j in enumerate(row) if j >= 0]
             for row in index.tolist()
         ]
-        return NeighbourTable(index=index, cost=costs, offsets=offsets, adjacency=adjacency)
+        neighbours = [[j for j, _ in row] for row in adjacency]
+        return NeighbourTable(index=index, cost=costs, offsets=offsets, adjacency=adjacency,
+                              neighbours=neighbours)
 
     # -- derived grids -----------------------------------------------------
     def inflate(self, radius: float) -> "Grid":

@@ -11,6 +11,7 @@ from typing import Callable
 
 from ..results import PlanResult
 from .astar import plan_astar
+from .msac import plan_msac
 from .wavefront import cost_to_goal, plan_wavefront
 
 Planner = Callable[..., PlanResult]
@@ -19,6 +20,7 @@ Planner = Callable[..., PlanResult]
 PLANNERS: dict[str, Planner] = {
     "wavefront": plan_wavefront,
     "astar": plan_astar,
+    "msac": plan_msac,
 }
 
 #: Names of the planners that are guaranteed to return a shortest path.
@@ -41,4 +43,4 @@ def get_planner(name: str) -> Planner:
 
 
 __all__ = ["PLANNERS", "EXACT_PLANNERS", "get_planner", "register", "plan_astar",
-           "plan_wavefront", "cost_to_goal"]
+           "plan_wavefront", "plan_msac", "cost_to_goal"]

@@ -1,0 +1,240 @@
+"""The thesis' experiments (Brno 2014, chapter 6) as functions, our numbers beside its own.
+
+Each table is a :class:`TableSpec`: a planner, a scene, the shared settings
+and one row per variant, with the thesis' published numbers (mean seconds
+per search, mean and minimum length over its runs). :func:`run_table` runs
+every row ``runs`` times with seeds ``seed, seed + 1, ...`` and returns an
+:class:`ExperimentTable` that prints as Markdown.
+
+The thesis' times are MATLAB on an Intel Core i3 330M (2.13 GHz): another
+machine and another language. Its scenes 1-3 are not public; ``open50``,
+``closed50`` and ``scene3_like`` are our re-creations of their character, so
+lengths are compared through the ratio to each scene's own optimum, not
+number for number. The thesis ran unconditional 8-connected moves.
+"""
+from __future__ import annotations
+
+import math
+import statistics
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping, Sequence
+
+from .planners import get_planner
+from .scenes import load_scene
+
+#: (mean seconds, mean length, min length) as printed in the thesis; None where it gives none.
+Published = tuple
+
+
+@dataclass(frozen=True)
+class Variant:
+    label: str
+    params: Mapping[str, Any]
+    thesis: Published = (None, None, None)
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    table_id: str
+    title: str
+    planner: str
+    scene: str
+    thesis_scene: str
+    base: Mapping[str, Any]
+    variants: tuple[Variant, ...]
+    default_runs: int = 10
+    reference: str = ""       # what the source papers reported, for the text
+
+
+@dataclass(frozen=True)
+class ExperimentRow:
+    label: str
+    runs: int
+    found: int
+    mean_seconds: float
+    mean_length: float
+    min_length: float
+    optimum: float
+    thesis: Published
+    note: str = ""
+
+    @property
+    def mean_ratio(self) -> float:
+        return self.mean_length / self.optimum if self.optimum else math.nan
+
+
+@dataclass(frozen=True)
+class ExperimentTable:
+    spec: TableSpec
+    rows: tuple[ExperimentRow, ...]
+    seed: int
+    seconds: float
+
+    def markdown(self) -> str:
+        """The table as Markdown: ours beside the thesis'."""
+        s = self.spec
+        lines = [f"### Table {s.table_id}: {s.title}",
+                 "",
+                 f"{s.planner} on `{s.scene}` (our re-creation of the thesis' {s.thesis_scene}), "
+                 f"{self.rows[0].runs if self.rows else 0} seeded runs per row (seeds {self.seed}...), "
+                 f"settings {_fmt_params(s.base)}. Our optimum: {self.rows[0].optimum:.2f}." if self.rows else "",
+                 "",
+                 "| setting | found | our s/search | our mean | our min | mean / optimum | thesis s | thesis mean | thesis min |",
+                 "|---|---|---|---|---|---|---|---|---|"]
+        for r in self.rows:
+            t_time, t_mean, t_min = r.thesis
+            lines.append(
+                f"| {r.label} | {r.found}/{r.runs} | {r.mean_seconds:.4f} | {_f(r.mean_length)} | "
+                f"{_f(r.min_length)} | {_f(r.mean_ratio, 3)} | {_f(t_time, 3)} | {_f(t_mean)} | {_f(t_min)} |")
+        notes = [f"{r.label}: {r.note}" for r in self.rows if r.note]
+        if s.reference:
+            notes.append(s.reference)
+        if notes:
+            lines += [""] + [f"*{n}*" for n in notes]
+        lines.append("")
+        lines.append("Thesis times: MATLAB on an Intel Core i3 330M, 2.13 GHz (another machine and language).")
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.markdown()
+
+
+def _f(x, nd: int = 2) -> str:
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "-"
+    return f"{x:.{nd}f}"
+
+
+def _fmt_params(p: Mapping[str, Any]) -> str:
+    return ", ".join(f"{k}={getattr(v, 'value', v)}" for k, v in p.items())
+
+
+# -- the thesis' tables ---------------------------------------------------------------
+MSAC_BASE = {"m": 4, "max_iterations": 3, "max_steps": 1250, "tabu": "v3", "moves": "8"}
+
+TABLES: dict[str, TableSpec] = {}
+
+
+def _add(spec: TableSpec) -> None:
+    TABLES[spec.table_id] = spec
+
+
+_add(TableSpec("6.1", "MSAC tabu-table versions", "msac", "open50", "scene 1", MSAC_BASE, (
+    Variant("v1 (visited flag)", {"tabu": "v1"}, (0.586, None, None)),
+    Variant("v2 (first group)", {"tabu": "v2"}, (0.130, None, None)),
+    Variant("v3 (group and ant)", {"tabu": "v3"}, (0.104, None, None)),
+), default_runs=100, reference="Zhu et al. (2011) report MSAC under 0.01 s for grids under 50 x 50."))
+_add(TableSpec("6.2", "MSAC path processing on the open scene", "msac", "open50", "scene 1", MSAC_BASE, (
+    Variant("processing on", {"processing": True}, (0.1010, 73.84, 73.84)),
+    Variant("processing off", {"processing": False}, (0.0860, 73.84, 73.84)),
+)))
+_add(TableSpec("6.3", "MSAC path processing on the closed scene", "msac", "closed50", "scene 2", MSAC_BASE, (
+    Variant("processing on", {"processing": True}, (3.694, 149.12, 140.17)),
+    Variant("processing off", {"processing": False}, (3.070, 1018.16, 808.67)),
+)))
+_add(TableSpec("6.4", "MSAC ants per group, closed scene", "msac", "closed50", "scene 2", MSAC_BASE, (
+    Variant("m = 2", {"m": 2}, (2.521, 152.71, 142.41)),
+    Variant("m = 4", {"m": 4}, (3.682, 146.95, 136.75)),
+    Variant("m = 8", {"m": 8}, (6.167, 149.80, 138.51)),
+)))
+_add(TableSpec("6.5", "MSAC ants per group with MAX = 1, closed scene", "msac", "closed50", "scene 2",
+               {**MSAC_BASE, "max_iterations": 1}, (
+    Variant("m = 2", {"m": 2}, (0.875, 158.45, 150.49), "thesis: one of its runs found no path"),
+    Variant("m = 4", {"m": 4}, (1.212, 157.02, 139.58)),
+    Variant("m = 8", {"m": 8}, (1.937, 156.62, 148.41)),
+)))
+_add(TableSpec("6.6", "MSAC ants per group, open scene", "msac", "open50", "scene 1", MSAC_BASE, (
+    Variant("m = 2", {"m": 2}, (0.060, 73.84, 73.84)),
+    Variant("m = 4", {"m": 4}, (0.100, 73.84, 73.84)),
+    Variant("m = 8", {"m": 8}, (0.206, 73.84, 73.84)),
+)))
+_add(TableSpec("6.7", "MSAC ants per group, free scene", "msac", "free50", "free scene", MSAC_BASE, (
+    Variant("m = 2", {"m": 2}, (0.083, 65.05, 65.05)),
+    Variant("m = 4", {"m": 4}, (0.145, 65.05, 65.05)),
+    Variant("m = 8", {"m": 8}, (0.214, 65.05, 65.05)),
+)))
+
+
+def table_ids() -> list[str]:
+    """The experiment tables available, in thesis order."""
+    return sorted(TABLES, key=lambda t: tuple(int(p) for p in t.split(".")))
+
+
+def _progress_to_stderr(done: int, total: int, label: str) -> None:
+    end = "\n" if done == total else ""
+    print(f"\r  {label}: {done}/{total} runs", end=end, file=sys.stderr, flush=True)
+
+
+def run_table(table_id: str, runs: int | None = None, seed: int = 0,
+              progress: "Callable[[int, int, str], None] | bool | None" = None) -> ExperimentTable:
+    """Run one thesis table.
+
+    Parameters
+    ----------
+    table_id : str
+        ``"6.1"`` ... (see :func:`table_ids`).
+    runs : int, optional
+        Runs per row; default the thesis' own count (100 for 6.1, else 10).
+    seed : int
+        Run ``i`` of every row uses seed ``seed + i``.
+    progress : callable or bool
+        ``progress(done, total, label)`` after each run; ``True`` prints a
+        progress line to stderr (terminal and notebook alike).
+
+    Examples
+    --------
+    >>> t = run_table("6.7", runs=2)
+    >>> [round(r.min_length, 2) for r in t.rows]
+    [65.05, 65.05, 65.05]
+    """
+    if table_id not in TABLES:
+        raise ValueError(f"unknown table {table_id!r}; choose one of {', '.join(table_ids())}")
+    spec = TABLES[table_id]
+    runs = spec.default_runs if runs is None else runs
+    if isinstance(runs, bool) or not isinstance(runs, int) or runs < 1:
+        raise ValueError(f"runs must be a whole number >= 1, got {runs!r}")
+    report = _progress_to_stderr if progress is True else (progress or None)
+    scene = load_scene(spec.scene)
+    planner = get_planner(spec.planner)
+    optimum = scene.optimal_length(spec.base.get("moves", "8"))
+    t0 = time.perf_counter()
+    rows = []
+    total = runs * len(spec.variants)
+    done = 0
+    for variant in spec.variants:
+        params = {**spec.base, **variant.params}
+        times, lengths = [], []
+        for i in range(runs):
+            res = planner(scene.grid, scene.start, scene.goal, seed=seed + i, **params)
+            times.append(res.seconds)
+            if res.found:
+                lengths.append(res.length)
+            done += 1
+            if report:
+                report(done, total, f"table {table_id}")
+        rows.append(ExperimentRow(
+            label=variant.label, runs=runs, found=len(lengths),
+            mean_seconds=statistics.fmean(times),
+            mean_length=statistics.fmean(lengths) if lengths else math.inf,
+            min_length=min(lengths) if lengths else math.inf,
+            optimum=optimum, thesis=variant.thesis, note=variant.note))
+    return ExperimentTable(spec, tuple(rows), seed, time.perf_counter() - t0)
+
+
+def run_tables(ids: Sequence[str] | None = None, runs: int | None = None, seed: int = 0,
+               progress=None) -> list[ExperimentTable]:
+    """Run several tables (all by default)."""
+    return [run_table(t, runs, seed, progress) for t in (ids or table_ids())]
+
+
+def report_markdown(tables: Sequence[ExperimentTable]) -> str:
+    """A Markdown report of several tables, with a header saying what it is."""
+    total = sum(t.seconds for t in tables)
+    head = ["# antpath_lite: the thesis' experiments re-run", "",
+            "Our numbers beside those of the thesis (Brno 2014, chapter 6). Scenes 1-3 are re-creations; "
+            "compare lengths through the ratio to each scene's optimum. "
+            f"Total run time {total:.1f} s.", ""]
+    return "\n".join(head + [t.markdown() + "\n" for t in tables])

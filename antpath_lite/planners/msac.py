@@ -1,0 +1,358 @@
+"""MSAC: multi-scout ants cooperation (Zhu et al. 2011, with the thesis' changes).
+
+Two groups of ``m`` scout ants walk at the same time, group 1 from the start
+towards the goal and group 2 from the goal towards the start. There is no
+pheromone: the ants share one *tabu table* of visited cells. Each step an
+ant at ``g`` looks at W (its free neighbours) and Z (those no ant has
+visited yet) and
+
+* ``|Z| >= 1``: steps to the cell of Z nearest (Euclidean) to its group's
+  target;
+* ``|Z| = 0, |W| > 1``: steps to a random cell of W;
+* ``|Z| = 0, |W| = 1``: is in a dead end: marks ``g`` as a temporary
+  obstacle and backs out to the one free neighbour.
+
+After every ant of both groups has moved (one step S), the ants *meet* when
+a cell of the other group's territory lies in an ant's neighbourhood (its
+own cell included). The two ants' paths are joined there, processed (cycle
+removal + light smoothing, thesis sec. 4.3.3) and kept if shorter than the
+best so far. Then the next of ``MAX`` iterations starts from scratch.
+(THESIS_NOTES sec. 5; Zhu et al. 2011, sec. 3.)
+
+The three tabu-table versions of the thesis differ in bookkeeping only:
+
+``v1``
+    a visited flag per cell; a meeting is found by comparing every ant's
+    neighbourhood with every path of the other group (about 18 m^2 S work
+    per step);
+``v2``
+    the group that reached a cell first (0 none, 1, 2); a meeting is read
+    from the table, then the other ant is searched among that group's paths;
+``v3``
+    group and ant in one ``uint8`` (0 unvisited, 1..127 ant of group 1,
+    129..255 ant + 128 of group 2), so the other ant is read directly; at
+    most 127 ants per group.
+
+All three use one meeting rule: a cell belongs to the group that reached it
+first (ants move group 1 first, then group 2, each in id order), and the
+partner is that cell's first visitor. So with the same seed they return the
+same path, which the tests check.
+
+Two choices where the sources are silent: the neighbourhood of an ant (for
+W and for meetings) is the cells one *legal* move away under the run's move
+rule, so every joined path is a legal path (under the unconditional
+8-connected rule this is exactly the 3 x 3 window of the thesis); and the
+meeting test also runs once before the first step, so adjacent start and
+goal meet at once.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..grid import Cell, Grid, Moves
+from ..paths import path_length, process_path
+from ..results import PlanResult
+from ._common import check_number, prepare
+
+TABU_VERSIONS = ("v1", "v2", "v3")
+MAX_ANTS_V3 = 127
+
+
+def default_max_steps(grid: Grid) -> int:
+    """Smax = N * N / 2 with N the longer side of the grid (Zhu et al. 2011's recommendation)."""
+    n = max(grid.shape)
+    return max(1, n * n // 2)
+
+
+@dataclass
+class MSACState:
+    """What a step callback sees: the live search state after one step S.
+
+    Attributes are live (do not modify them); copy what you keep.
+    """
+
+    grid: Grid
+    iteration: int
+    step: int
+    m: int
+    positions: list          # flat index of each ant: group 1 ants, then group 2
+    paths: list              # list of flat-index lists, same order
+    marks: bytearray         # dead-end marks (temporary obstacles)
+    meeting: Cell | None = None
+
+    def cells(self) -> list[Cell]:
+        return [self.grid.cell(i) for i in self.positions]
+
+    def territory(self) -> np.ndarray:
+        """Group (1, 2) of each cell's first visitor, 0 where unvisited."""
+        return _territory(self.grid, self.paths, self.m)[0]
+
+    def dead_ends(self) -> np.ndarray:
+        return np.frombuffer(bytes(self.marks), dtype=np.uint8).reshape(self.grid.shape).astype(bool)
+
+
+def _territory(grid: Grid, paths: list, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """First-visitor group and ant id (1-based) per cell, from the paths alone."""
+    n = grid.n_cells
+    best = [(math.inf, 0, 0)] * n
+    for k, path in enumerate(paths):
+        group = 1 if k < m else 2
+        ant = k % m
+        for t, i in enumerate(path):
+            key = (t, group, ant)
+            if key < best[i]:
+                best[i] = key
+    group = np.zeros(n, dtype=np.int8)
+    ant = np.zeros(n, dtype=np.int16)
+    for i, (t, g, a) in enumerate(best):
+        if t != math.inf:
+            group[i] = g
+            ant[i] = a + 1
+    return group.reshape(grid.shape), ant.reshape(grid.shape)
+
+
+def _first_visitor(paths: list, ants: range, cell: int) -> tuple[int, int]:
+    """(time, ant) of the earliest visit of ``cell`` among ``ants``; time = index in path."""
+    best_t, best_k = math.inf, -1
+    for k in ants:
+        path = paths[k]
+        # a path holds each step's cell, so its index is the step it was reached
+        try:
+            t = path.index(cell)
+        except ValueError:
+            continue
+        if t < best_t:
+            best_t, best_k = t, k
+    return best_t, best_k
+
+
+def _join(paths: list, k: int, partner: int, cell: int, m: int, pos: list) -> list[int]:
+    """Join ant ``k``'s path with ``partner``'s at ``cell`` (a cell of the partner's path).
+
+    The partner's path is used only from the meeting cell back to its origin.
+    Returns the start-to-goal path as flat indices.
+    """
+    other = paths[partner]
+    j = other.index(cell)
+    mine = paths[k]
+    if k < m:   # k walks from the start, the partner from the goal
+        head = mine if cell != pos[k] else mine[:-1]
+        return head + other[j::-1]
+    tail = mine[::-1] if cell != pos[k] else mine[-2::-1]
+    return other[:j + 1] + tail
+
+
+def plan_msac(grid: Grid, start: Cell, goal: Cell, *, m: int = 4, max_iterations: int = 3,
+              max_steps: int | None = None, tabu: str = "v3", carry_dead_ends: bool = True,
+              processing: bool = True, moves: "Moves | str" = Moves.EIGHT, seed: int | None = None,
+              callback: Callable[[MSACState], None] | None = None) -> PlanResult:
+    """Plan with two cooperating groups of scout ants (MSAC).
+
+    Parameters
+    ----------
+    grid : Grid
+    start, goal : (row, col)
+    m : int
+        Ants per group (Zhu et al.: typically 4). At most 127 with ``tabu="v3"``.
+    max_iterations : int
+        MAX, the number of independent searches (typically 3 or 4); the best
+        path over all of them is returned.
+    max_steps : int, optional
+        Smax, the step cap of one search; default N * N / 2 with N the
+        longer grid side (1250 on a 50 x 50 grid).
+    tabu : {"v1", "v2", "v3"}
+        Tabu-table version (thesis sec. 5.3); same result, different cost.
+    carry_dead_ends : bool
+        Keep one search's dead-end marks for the next, unless a mark sits on
+        the start or the goal (thesis change).
+    processing : bool
+        Cycle removal and light smoothing of each joined path before it is
+        compared with the best (thesis sec. 4.3.3).
+    moves : Moves or str
+        ``"4"``, ``"8"`` (default) or ``"8-no-cut"``.
+    seed : int, optional
+        Seeds the only random choice (a visited neighbour when every
+        neighbour is visited).
+    callback : callable, optional
+        Called with an :class:`MSACState` after every step S, for animations.
+
+    Returns
+    -------
+    PlanResult
+        ``extras`` holds ``territory`` (first-visitor group per cell, from the
+        search that gave the best path), ``territory_ant`` (its ant, 1..m),
+        ``dead_ends`` (that search's marks), ``meeting`` (cell), ``raw_path``
+        (before processing), ``iteration_lengths`` and ``best_iteration``.
+        ``found`` is False, with a message, when no search of ``max_steps``
+        steps ended in a meeting (an unreachable goal, or too small a cap).
+
+    Examples
+    --------
+    >>> from antpath_lite import load_scene
+    >>> s = load_scene("open50")
+    >>> r = plan_msac(s.grid, s.start, s.goal, seed=1)
+    >>> r.found, r.length >= s.optimal["8"]
+    (True, True)
+    """
+    grid, start, goal, moves = prepare(grid, start, goal, moves)
+    m = check_number("m (ants per group)", m, low=1, integer=True)
+    if tabu not in TABU_VERSIONS:
+        raise ValueError(f"unknown tabu version {tabu!r}; use one of {', '.join(TABU_VERSIONS)}")
+    if tabu == "v3" and m > MAX_ANTS_V3:
+        raise ValueError(f"tabu version v3 stores ant ids in one byte: at most {MAX_ANTS_V3} ants per "
+                         f"group, got m = {m}; use v2 for more ants")
+    max_iterations = check_number("max_iterations (MAX)", max_iterations, low=1, integer=True)
+    if max_steps is None:
+        max_steps = default_max_steps(grid)
+    max_steps = check_number("max_steps (Smax)", max_steps, low=1, integer=True)
+    params = dict(m=m, max_iterations=max_iterations, max_steps=max_steps, tabu=tabu,
+                  carry_dead_ends=carry_dead_ends, processing=processing, moves=moves, seed=seed)
+
+    t0 = time.perf_counter()
+    if start == goal:
+        return PlanResult("msac", (start,), 0.0, params, seconds=time.perf_counter() - t0,
+                          message="start and goal are the same cell")
+
+    rng = np.random.default_rng(seed)
+    nbrs = grid.neighbour_table(moves).neighbours
+    n = grid.n_cells
+    s, g = grid.index(start), grid.index(goal)
+    rows, cols = np.divmod(np.arange(n), grid.width)
+    to_goal = np.hypot(rows - goal[0], cols - goal[1]).tolist()
+    to_start = np.hypot(rows - start[0], cols - start[1]).tolist()
+    ants = 2 * m
+    group1, group2 = range(m), range(m, ants)
+
+    best_path: list[int] | None = None
+    best_len = math.inf
+    best_info: dict = {}
+    history_best: list[float] = []
+    iteration_lengths: list[float] = []
+    carried = bytearray(n)
+    ant_steps = 0
+
+    for it in range(max_iterations):
+        marks = bytearray(carried)
+        table = bytearray(n)
+        pos = [s] * m + [g] * m
+        paths = [[s] for _ in group1] + [[g] for _ in group2]
+        if tabu == "v1":
+            codes = [1] * ants
+        elif tabu == "v2":
+            codes = [1] * m + [2] * m
+        else:
+            codes = [k + 1 for k in group1] + [k - m + 129 for k in group2]
+        table[s] = codes[0]
+        table[g] = codes[m]
+        meeting = None
+        step = 0
+        while True:
+            meeting = _find_meeting(tabu, table, pos, paths, nbrs, m, group1, group2)
+            if meeting is not None or step >= max_steps:
+                break
+            step += 1
+            for k in range(ants):
+                cur = pos[k]
+                dist = to_goal if k < m else to_start
+                w_cells = [j for j in nbrs[cur] if not marks[j]]
+                z_cells = [j for j in w_cells if not table[j]]
+                if z_cells:
+                    nxt = min(z_cells, key=dist.__getitem__)
+                elif len(w_cells) > 1:
+                    nxt = w_cells[int(rng.integers(len(w_cells)))]
+                elif w_cells:
+                    marks[cur] = 1          # dead end: wall it off and back out
+                    nxt = w_cells[0]
+                else:
+                    continue                # enclosed: this ant cannot move again
+                pos[k] = nxt
+                paths[k].append(nxt)
+                ant_steps += 1
+                if not table[nxt]:
+                    table[nxt] = codes[k]
+            if callback is not None:
+                callback(MSACState(grid, it, step, m, pos, paths, marks))
+        length = math.inf
+        if meeting is not None:
+            k, partner, cell = meeting
+            raw = _join(paths, k, partner, cell, m, pos)
+            cells = [grid.cell(i) for i in raw]
+            final = process_path(cells, grid, moves) if processing else cells
+            length = path_length(final)
+            if callback is not None:
+                callback(MSACState(grid, it, step, m, pos, paths, marks, meeting=grid.cell(cell)))
+            if length < best_len:
+                best_len, best_path = length, final
+                best_info = dict(paths=[list(p) for p in paths], marks=bytes(marks),
+                                 meeting=grid.cell(cell), raw=cells, iteration=it,
+                                 meeting_ants=(k, partner))
+        iteration_lengths.append(length)
+        history_best.append(best_len)
+        if carry_dead_ends:
+            blocked = marks[s] or marks[g]
+            carried = bytearray(n) if blocked else marks
+
+    seconds = time.perf_counter() - t0
+    extras: dict = {"iteration_lengths": tuple(iteration_lengths)}
+    if best_path is not None:
+        territory, territory_ant = _territory(grid, best_info["paths"], m)
+        extras.update(
+            territory=territory, territory_ant=territory_ant,
+            dead_ends=np.frombuffer(best_info["marks"], dtype=np.uint8).reshape(grid.shape).astype(bool),
+            meeting=best_info["meeting"], raw_path=tuple(best_info["raw"]),
+            raw_length=path_length(best_info["raw"]), best_iteration=best_info["iteration"],
+        )
+        message = (f"best of {max_iterations} searches: length {best_len:.2f}, found in search "
+                   f"{best_info['iteration'] + 1}, ants met at {best_info['meeting']}")
+        path = tuple(best_path)
+    else:
+        path = None
+        message = (f"no path: in {max_iterations} search(es) of at most {max_steps} steps the two groups "
+                   "never met (the goal may be unreachable, or raise max_steps)")
+    return PlanResult(
+        planner="msac", path=path, length=best_len, params=params,
+        history_best=tuple(history_best), history_mean=tuple(iteration_lengths),
+        field=extras.get("territory"), field_name="explored by group (1 start, 2 goal)",
+        extras=extras, iterations=max_iterations, ant_steps=ant_steps, seconds=seconds,
+        message=message,
+    )
+
+
+def _find_meeting(tabu: str, table: bytearray, pos: list, paths: list, nbrs: list, m: int,
+                  group1: range, group2: range):
+    """The first meeting in ant order as ``(ant, partner, cell)``, or None.
+
+    Scans ants group 1 then group 2, and each ant's own cell before its
+    neighbours. A cell counts when its first visitor is of the other group.
+    """
+    for k in range(2 * m):
+        mine = 1 if k < m else 2
+        cur = pos[k]
+        for cell in (cur, *nbrs[cur]):
+            if tabu == "v3":
+                code = table[cell]
+                if code and (code > 128) != (mine == 2):
+                    partner = code - 1 if code < 128 else code - 129 + m
+                    return k, partner, cell
+            elif tabu == "v2":
+                owner = table[cell]
+                if owner and owner != mine:
+                    _, partner = _first_visitor(paths, group2 if mine == 1 else group1, cell)
+                    return k, partner, cell
+            else:
+                # v1: the table only says "visited", so scan the other group's paths, then
+                # make sure the other group really got there first.
+                other = group2 if mine == 1 else group1
+                t_other, partner = _first_visitor(paths, other, cell)
+                if partner < 0:
+                    continue
+                t_own, _ = _first_visitor(paths, group1 if mine == 1 else group2, cell)
+                other_first = t_other < t_own or (t_other == t_own and mine == 2)
+                if other_first:
+                    return k, partner, cell
+    return None
