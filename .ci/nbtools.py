@@ -7,6 +7,7 @@ Run it after changing a notebook source or code a notebook shows.
 """
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -28,7 +29,7 @@ def build(src: Path) -> Path:
         cell = nbformat.v4.new_markdown_cell(text) if kind == "md" else nbformat.v4.new_code_cell(text)
         nb.cells.append(cell)
     out = ROOT / "notebooks" / (src.stem + ".ipynb")
-    client = NotebookClient(nb, timeout=600, kernel_name="python3",
+    client = NotebookClient(nb, timeout=int(os.environ.get("NB_TIMEOUT", "600")), kernel_name="python3",
                             resources={"metadata": {"path": str(ROOT / "notebooks")}})
     client.execute()
     for cell in nb.cells:  # stable ids keep diffs small

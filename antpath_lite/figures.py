@@ -141,3 +141,124 @@ def inflation_figure(scene: "str | Scene" = "rooms41", radii=(0, 1, 2)):
         ax.set_title(f"R = {r}: {free:.0f}% free")
         parts.append(f"R={r}: {g.n_free} free cells")
     return fig, ", ".join(parts)
+
+
+# -- MSAC (notebook 04) ------------------------------------------------------------
+GROUP_COLOURS = (PATH_COLOURS[0], PATH_COLOURS[1])   # group 1 blue, group 2 orange
+
+
+def draw_territory(ax, grid: Grid, territory: np.ndarray, dead_ends: np.ndarray | None = None,
+                   meeting=None, alpha: float = 0.55):
+    """Cells explored by group 1 (blue) and group 2 (orange); dead ends as black crosses."""
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    h, w = grid.shape
+    data = np.ma.masked_where(territory == 0, territory)
+    ax.imshow(data, cmap=ListedColormap(list(GROUP_COLOURS)), vmin=1, vmax=2, alpha=alpha,
+              interpolation="nearest", extent=(-0.5, w - 0.5, h - 0.5, -0.5), zorder=2)
+    handles = [Patch(color=GROUP_COLOURS[0], alpha=alpha, label="explored from the start"),
+               Patch(color=GROUP_COLOURS[1], alpha=alpha, label="explored from the goal")]
+    if dead_ends is not None and dead_ends.any():
+        ys, xs = np.nonzero(dead_ends)
+        ax.plot(xs, ys, "x", color="black", markersize=5, markeredgewidth=1.5, zorder=3)
+        from matplotlib.lines import Line2D
+        handles.append(Line2D([], [], marker="x", color="black", linestyle="", label="dead-end mark"))
+    if meeting is not None:
+        ax.plot(meeting[1], meeting[0], "D", color=PATH_COLOURS[2], markersize=11,
+                markeredgecolor="black", zorder=7)
+        from matplotlib.lines import Line2D
+        handles.append(Line2D([], [], marker="D", color=PATH_COLOURS[2], markeredgecolor="black",
+                              linestyle="", markersize=9, label="meeting cell"))
+    return handles
+
+
+def msac_figure(scene: "str | Scene" = "closed50", m: int = 4, max_iterations: int = 3,
+                max_steps: int = 1250, tabu: str = "v3", carry_dead_ends: bool = True,
+                processing: bool = True, moves: str = "8", seed: int = 0):
+    """One MSAC search: both groups' territory, dead ends, meeting cell, raw and final path."""
+    from .planners import plan_msac
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    res = plan_msac(sc.grid, sc.start, sc.goal, m=m, max_iterations=max_iterations, max_steps=max_steps,
+                    tabu=tabu, carry_dead_ends=carry_dead_ends, processing=processing, moves=moves, seed=seed)
+    fig, (ax,) = _subplots(1, width=7.4, height=6.0)
+    draw_grid(sc.grid, ax)
+    handles = []
+    if res.found:
+        ex = res.extras
+        handles = draw_territory(ax, sc.grid, ex["territory"], ex["dead_ends"], ex["meeting"])
+        draw_path(ax, ex["raw_path"], colour="#555555", linewidth=1.2, style="-", alpha=0.8,
+                  label=f"joined path ({ex['raw_length']:.1f})")
+        draw_path(ax, res.path, colour="black", linewidth=3.0,
+                  label=f"{'processed' if processing else 'final'} path ({res.length:.2f})")
+    draw_endpoints(ax, sc.start, sc.goal)
+    ax.set_title(f"MSAC on {sc.name}: m={m}, MAX={max_iterations}, Smax={max_steps}, {tabu}")
+    line_handles, _ = ax.get_legend_handles_labels()
+    ax.legend(handles=line_handles + handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9)
+    opt = sc.optimal_length(moves)
+    if res.found:
+        summary = (f"length {res.length:.2f} (optimum {opt:.2f}, ratio {res.length / opt:.3f}), "
+                   f"joined path {res.extras['raw_length']:.1f}, {res.ant_steps} ant steps, "
+                   f"{res.seconds * 1000:.1f} ms")
+    else:
+        summary = res.message
+    return fig, summary
+
+
+def msac_processing_figure(scene: "str | Scene" = "closed50", seed: int = 0, **params):
+    """Path processing off vs on for the same seed (thesis table 6.3)."""
+    from .planners import plan_msac
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    fig, axes = _subplots(2, width=5.4, height=5.2)
+    parts = []
+    for ax, processing in zip(axes, (False, True)):
+        res = plan_msac(sc.grid, sc.start, sc.goal, processing=processing, seed=seed, **params)
+        draw_grid(sc.grid, ax)
+        draw_path(ax, res.path, colour=PATH_COLOURS[0] if processing else PATH_COLOURS[1], linewidth=2.2)
+        draw_endpoints(ax, sc.start, sc.goal, size=11)
+        ax.set_title(f"processing {'on' if processing else 'off'}: {res.length:.2f}")
+        parts.append(f"{'on' if processing else 'off'} {res.length:.2f}")
+    return fig, "MSAC path length with processing " + ", ".join(parts)
+
+
+def record_msac(scene: "str | Scene" = "closed50", every: int = 1, **params) -> tuple[list, Scene, Any]:
+    """Run MSAC and keep one frame per ``every`` steps: positions, territory, dead ends."""
+    from .planners import plan_msac
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    frames: list[dict] = []
+
+    def keep(state):
+        if state.step % every == 0 or state.meeting is not None:
+            frames.append({"iteration": state.iteration, "step": state.step, "ants": state.cells(),
+                           "m": state.m, "territory": state.territory(), "dead_ends": state.dead_ends(),
+                           "meeting": state.meeting})
+
+    res = plan_msac(sc.grid, sc.start, sc.goal, callback=keep, **params)
+    return frames, sc, res
+
+
+def animate_msac(scene: "str | Scene" = "closed50", max_frames: int = 36, every: int = 1, **params):
+    """An animation of MSAC: two groups spreading, dead ends walled off, the meeting."""
+    from .animation import make_animation, subsample
+
+    frames, sc, res = record_msac(scene, every=every, **params)
+    frames = subsample(frames, max_frames)
+    fig, (ax,) = _subplots(1, width=6.2, height=5.6)
+
+    def draw(frame):
+        ax.clear()
+        draw_grid(sc.grid, ax)
+        draw_territory(ax, sc.grid, frame["territory"], frame["dead_ends"], frame["meeting"])
+        m = frame["m"]
+        ants = np.array(frame["ants"])
+        ax.plot(ants[:m, 1], ants[:m, 0], "o", color=GROUP_COLOURS[0], markeredgecolor="black", markersize=8, zorder=8)
+        ax.plot(ants[m:, 1], ants[m:, 0], "o", color=GROUP_COLOURS[1], markeredgecolor="black", markersize=8, zorder=8)
+        draw_endpoints(ax, sc.start, sc.goal, size=11)
+        ax.set_title(f"search {frame['iteration'] + 1}, step {frame['step']}"
+                     + (": the groups meet" if frame["meeting"] is not None else ""))
+        return []
+
+    return make_animation(fig, draw, frames), res

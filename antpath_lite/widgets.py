@@ -134,3 +134,26 @@ def scene_explorer(scene: str = "closed50", moves: str = "8", radius: float = 0.
         "moves": moves_dropdown(moves),
         "radius": slider("robot radius R", radius, 0.0, 3.0, 0.5),
     })
+
+
+def checkbox(description: str, value: bool) -> widgets.Widget:
+    return widgets.Checkbox(value=value, description=description, style=_STYLE, indent=False,
+                            layout=widgets.Layout(width="300px"))
+
+
+# -- notebook 04 ---------------------------------------------------------------------
+def msac_explorer(scene: str = "closed50") -> Explorer:
+    """Every MSAC parameter on a control; the thesis' values as defaults (notebook 04)."""
+    from .figures import msac_figure
+
+    return Explorer(msac_figure, {
+        "scene": scene_dropdown(scene, static_only=True),
+        "m": int_slider("ants per group m", 4, 1, 12),
+        "max_iterations": int_slider("searches MAX", 3, 1, 8),
+        "max_steps": int_slider("step cap Smax", 1250, 50, 2500, 50),
+        "tabu": dropdown("tabu table", ["v1", "v2", "v3"], "v3"),
+        "moves": moves_dropdown("8"),
+        "carry_dead_ends": checkbox("carry dead ends to next search", True),
+        "processing": checkbox("path processing", True),
+        "seed": int_slider("seed", 0, 0, 20),
+    })

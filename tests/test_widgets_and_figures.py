@@ -11,11 +11,12 @@ from antpath_lite.widgets import Explorer, int_slider, scene_explorer
 
 
 def test_scene_explorer_redraws_on_each_control():
+    opt = load_scene("closed50").optimal
     ex = scene_explorer(scene="closed50", moves="8", radius=0.0)
     first = ex.summary
-    assert ex.redraws == 1 and "wavefront 130.33, A* 130.33" in first
+    assert ex.redraws == 1 and f"wavefront {opt['8']:.2f}, A* {opt['8']:.2f}" in first
     ex.controls["moves"].value = "4"
-    assert ex.redraws == 2 and "wavefront 152.00" in ex.summary
+    assert ex.redraws == 2 and f"wavefront {opt['4']:.2f}" in ex.summary
     ex.controls["scene"].value = "rooms41"
     ex.controls["radius"].value = 1.0
     assert "no path" in ex.summary and "radius 1" in ex.summary
@@ -61,4 +62,29 @@ def test_plot_primitives_return_axes_and_label_lengths():
     ax2 = draw_field(s.grid, np.arange(900.0).reshape(30, 30), label="x", log=True)
     draw_window(ax2, (5, 5), 3)
     assert ax2.patches
+    plt.close("all")
+
+
+def test_msac_explorer_redraws_and_reports_lengths():
+    from antpath_lite.widgets import msac_explorer
+
+    ex = msac_explorer("open50")
+    assert "length" in ex.summary and "optimum 68.91" in ex.summary
+    before = ex.summary
+    ex.controls["processing"].value = False
+    assert ex.summary != before and ex.redraws == 2
+    ex.controls["scene"].value = "maze51"
+    ex.controls["max_steps"].value = 50
+    assert "no path" in ex.summary and "raise max_steps" in ex.summary
+    plt.close("all")
+
+
+def test_msac_animation_records_frames_and_meeting():
+    from antpath_lite.figures import animate_msac, record_msac
+
+    frames, scene, res = record_msac("closed50", every=5, max_iterations=1, seed=0)
+    assert frames[-1]["meeting"] == res.extras["meeting"]
+    assert frames[-1]["dead_ends"].any()            # the blind slot was walled off
+    anim, _ = animate_msac("open50", max_frames=8, max_iterations=1)
+    assert len(list(anim.new_frame_seq())) == 8
     plt.close("all")

@@ -1,0 +1,49 @@
+"""Animations: recorded frames -> matplotlib animation -> inline HTML or GIF.
+
+A planner's step callback records small frames (positions, masks); a draw
+function turns one frame into artists on a fixed Axes. Frame counts are kept
+small (``max_frames``) so an animation embedded in a notebook stays well under
+a megabyte.
+"""
+from __future__ import annotations
+
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+
+def subsample(frames: Sequence[Any], max_frames: int) -> list[Any]:
+    """At most ``max_frames`` frames, evenly spaced, always keeping the last."""
+    if max_frames < 2 or len(frames) <= max_frames:
+        return list(frames)
+    idx = np.unique(np.linspace(0, len(frames) - 1, max_frames).round().astype(int))
+    return [frames[i] for i in idx]
+
+
+def make_animation(fig, draw_frame: Callable[[Any], Any], frames: Sequence[Any], interval_ms: int = 150):
+    """A FuncAnimation that calls ``draw_frame(frame)`` for each frame."""
+    from matplotlib.animation import FuncAnimation
+
+    anim = FuncAnimation(fig, lambda k: draw_frame(frames[k]), frames=len(frames),
+                         interval=interval_ms, blit=False, repeat=False)
+    return anim
+
+
+def to_html(anim) -> "Any":
+    """Inline JavaScript player for a notebook (``IPython.display.HTML``)."""
+    import matplotlib.pyplot as plt
+    from IPython.display import HTML
+
+    html = anim.to_jshtml(default_mode="once")
+    plt.close(anim._fig)
+    return HTML(html)
+
+
+def save_gif(anim, path, fps: int = 6, dpi: int = 80) -> str:
+    """Write the animation as a GIF (Pillow writer, no external tools)."""
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import PillowWriter
+
+    anim.save(str(path), writer=PillowWriter(fps=fps), dpi=dpi)
+    plt.close(anim._fig)
+    return str(path)
