@@ -12,6 +12,7 @@ from typing import Callable
 from ..results import PlanResult
 from .astar import plan_astar
 from .msac import plan_msac
+from .saco import plan_saco, plan_sacodm
 from .wavefront import cost_to_goal, plan_wavefront
 
 Planner = Callable[..., PlanResult]
@@ -20,6 +21,8 @@ Planner = Callable[..., PlanResult]
 PLANNERS: dict[str, Planner] = {
     "wavefront": plan_wavefront,
     "astar": plan_astar,
+    "saco": plan_saco,
+    "sacodm": plan_sacodm,
     "msac": plan_msac,
 }
 
@@ -43,4 +46,4 @@ def get_planner(name: str) -> Planner:
 
 
 __all__ = ["PLANNERS", "EXACT_PLANNERS", "get_planner", "register", "plan_astar",
-           "plan_wavefront", "plan_msac", "cost_to_goal"]
+           "plan_wavefront", "plan_msac", "plan_saco", "plan_sacodm", "cost_to_goal"]

@@ -1,0 +1,164 @@
+"""Pheromone rules shared by every ACO planner (Dorigo & Stuetzle 2004, ch. 3; Garcia et al. 2009).
+
+Pheromone is kept per *cell*, in an array the shape of the grid: a cell's
+value serves every edge that enters it (Garcia et al. 2009, sec. 3). The
+rules are small pure functions on flat float arrays so that each can be
+checked against numbers worked out by hand.
+
+* Evaporation (D&S eq. 3.3): ``tau <- (1 - rho) * tau``, ``rho`` in (0, 1].
+* Ant System deposit (D&S eq. 3.4): every ant k adds ``1 / L_k`` to each
+  cell of its path.
+* Elitist AS (D&S eq. 3.6): as AS, plus ``e / L_bs`` on the best-so-far path.
+* Rank-based AS (D&S eq. 3.8): only the best ``w - 1`` ants of the
+  iteration deposit, ant of rank r adding ``(w - r) / L_r``; the best-so-far
+  path adds ``w / L_bs``.
+* Selection (Garcia et al. 2009, eq. 2, the SACOdm rule): neighbour j is
+  chosen with probability proportional to ``tau_j**alpha / xi_j**beta``,
+  ``xi_j`` the Euclidean distance from j to the goal.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+UPDATE_RULES = ("AS", "EAS", "rank")
+
+
+def check_rho(rho: float) -> float:
+    """Validate the evaporation rate: a number in (0, 1]."""
+    if isinstance(rho, bool) or not isinstance(rho, (int, float, np.floating)) or not np.isfinite(rho):
+        raise ValueError(f"rho (evaporation rate) must be a number in (0, 1], got {rho!r}")
+    if not 0.0 < float(rho) <= 1.0:
+        raise ValueError(f"rho (evaporation rate) must be in (0, 1], got {rho!r}: "
+                         "0 would never forget, more than 1 would make pheromone negative")
+    return float(rho)
+
+
+def parse_update_rule(rule: str) -> str:
+    """``"AS"``, ``"EAS"`` or ``"rank"`` (case-insensitive; ``"elitist"``, ``"asrank"`` accepted)."""
+    text = str(rule).strip().lower()
+    aliases = {"as": "AS", "ant system": "AS", "eas": "EAS", "elitist": "EAS",
+               "rank": "rank", "asrank": "rank", "rank-based": "rank", "as_rank": "rank"}
+    if text not in aliases:
+        raise ValueError(f"unknown update rule {rule!r}; use 'AS', 'EAS' (elitist) or 'rank' (rank-based)")
+    return aliases[text]
+
+
+def evaporate(tau: np.ndarray, rho: float, out: np.ndarray | None = None) -> np.ndarray:
+    """``(1 - rho) * tau`` (D&S eq. 3.3).
+
+    Examples
+    --------
+    >>> evaporate(np.array([1.0, 0.5]), 0.2)
+    array([0.8, 0.4])
+    """
+    return np.multiply(tau, 1.0 - check_rho(rho), out=out)
+
+
+def _add_on_path(tau: np.ndarray, path: Sequence[int], amount: float) -> None:
+    # each cell of the path once, even if an unprocessed path visits it twice
+    idx = np.unique(np.asarray(path, dtype=np.int64))
+    tau[idx] += amount
+
+
+def deposit_as(tau: np.ndarray, paths: Sequence[Sequence[int]], lengths: Sequence[float]) -> np.ndarray:
+    """Ant System: each path's cells get ``1 / L`` (D&S eq. 3.4). Modifies and returns ``tau``.
+
+    Examples
+    --------
+    >>> deposit_as(np.zeros(4), [[0, 1], [1, 2]], [2.0, 4.0])
+    array([0.5 , 0.75, 0.25, 0.  ])
+    """
+    for path, length in zip(paths, lengths):
+        if length > 0:
+            _add_on_path(tau, path, 1.0 / length)
+    return tau
+
+
+def deposit_eas(tau: np.ndarray, paths, lengths, best_path, best_length: float, e: float) -> np.ndarray:
+    """Elitist AS: AS plus ``e / L_bs`` on the best-so-far path (D&S eq. 3.6).
+
+    Examples
+    --------
+    >>> deposit_eas(np.zeros(3), [[0, 1]], [2.0], [1, 2], 4.0, e=2)
+    array([0.5, 1. , 0.5])
+    """
+    deposit_as(tau, paths, lengths)
+    if best_path is not None and e > 0 and best_length > 0:
+        _add_on_path(tau, best_path, e / best_length)
+    return tau
+
+
+def deposit_rank(tau: np.ndarray, paths, lengths, best_path, best_length: float, w: int) -> np.ndarray:
+    """Rank-based AS (D&S eq. 3.8): ranks 1..w-1 add ``(w - r) / L_r``, best-so-far ``w / L_bs``.
+
+    Ties in length keep the order of ``paths``.
+
+    Examples
+    --------
+    >>> deposit_rank(np.zeros(3), [[0], [1], [2]], [4.0, 2.0, 8.0], [1], 2.0, w=3)
+    array([0.25, 2.5 , 0.  ])
+    """
+    order = sorted(range(len(paths)), key=lambda k: lengths[k])
+    for r, k in enumerate(order[:max(0, w - 1)], start=1):
+        if lengths[k] > 0:
+            _add_on_path(tau, paths[k], (w - r) / lengths[k])
+    if best_path is not None and best_length > 0:
+        _add_on_path(tau, best_path, w / best_length)
+    return tau
+
+
+def selection_probabilities(tau: Sequence[float], xi: Sequence[float], alpha: float, beta: float) -> np.ndarray:
+    """Probabilities ``tau_j**alpha / xi_j**beta`` normalised over the legal neighbours.
+
+    ``xi`` is each neighbour's distance to the goal. A neighbour *at* the goal
+    (``xi = 0``) with ``beta > 0`` has infinite weight: it is chosen with
+    probability 1, the limit of the formula (and what a robot would do).
+
+    Examples
+    --------
+    >>> selection_probabilities([1.0, 1.0], [1.0, 2.0], alpha=1, beta=1).round(4)
+    array([0.6667, 0.3333])
+    >>> selection_probabilities([1.0, 3.0], [5.0, 0.0], alpha=1, beta=1)
+    array([0., 1.])
+    """
+    tau = np.asarray(tau, dtype=float)
+    xi = np.asarray(xi, dtype=float)
+    if beta > 0 and np.any(xi == 0):
+        p = (xi == 0).astype(float)
+        return p / p.sum()
+    weights = tau ** alpha / (xi ** beta if beta > 0 else 1.0)
+    total = weights.sum()
+    if total <= 0:
+        return np.full(len(tau), 1.0 / len(tau))
+    return weights / total
+
+
+def goal_bias(grid_shape: tuple[int, int], goal: tuple[int, int], beta: float) -> np.ndarray:
+    """Flat ``xi**(-beta)`` for every cell (xi = Euclidean distance to the goal).
+
+    The goal cell itself gets ``inf`` when ``beta > 0``: see
+    :func:`selection_probabilities`.
+    """
+    h, w = grid_shape
+    rows, cols = np.divmod(np.arange(h * w), w)
+    xi = np.hypot(rows - goal[0], cols - goal[1])
+    if beta == 0:
+        return np.ones(h * w)
+    with np.errstate(divide="ignore"):
+        return xi ** (-float(beta))
+
+
+def cumulative_weights(tau: np.ndarray, eta: np.ndarray, neighbours: np.ndarray, alpha: float) -> np.ndarray:
+    """Row-wise cumulative selection weights for every cell at once.
+
+    ``neighbours`` is the ``(n_cells, k)`` table with ``-1`` for illegal
+    moves; the result has the same shape, non-decreasing along each row,
+    with ``inf`` where a neighbour is the goal under ``beta > 0`` (handled by
+    the caller). Precomputing this once per iteration is what makes an ant
+    step a table look-up: pheromone changes only between iterations.
+    """
+    weight = (tau ** alpha) * eta if alpha != 0 else eta.copy()
+    w = np.where(neighbours >= 0, weight[np.maximum(neighbours, 0)], 0.0)
+    return np.cumsum(w, axis=1)

@@ -1,0 +1,159 @@
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from antpath_lite.grid import Grid
+from antpath_lite.paths import check_path, octile_distance
+from antpath_lite.planners import plan_saco, plan_sacodm, plan_wavefront
+from antpath_lite.scenes import load_scene
+
+from .strategies import grids_with_endpoints, moves_st
+
+
+@given(grids_with_endpoints(max_side=12), moves_st, st.integers(0, 1000), st.sampled_from(["first", "rolling"]),
+       st.integers(0, 4), st.sampled_from(["AS", "EAS", "rank"]), st.floats(0, 2), st.booleans())
+def test_sacodm_paths_valid_never_short_bounded_and_reproducible(case, moves, seed, gamma_type, gamma,
+                                                                 update, beta, processing):
+    grid, start, goal = case
+    kw = dict(n_ants=2, n_iterations=3, beta=beta, gamma=gamma, gamma_type=gamma_type, update=update,
+              processing=processing, moves=moves, seed=seed, max_steps=3000)
+    r = plan_sacodm(grid, start, goal, **kw)
+    best = plan_wavefront(grid, start, goal, moves=moves)
+    if r.found:
+        check_path(grid, r.path, start, goal, moves)
+        assert r.length >= best.length - 1e-9
+    else:
+        assert math.isinf(r.length) and "no path" in r.message
+    if not best.found:
+        assert not r.found and r.extras["capped_walks"] + r.extras["stuck_walks"] == 2 * 3
+    assert r.ant_steps <= 2 * 3 * 3000        # every walk within its cap
+    again = plan_sacodm(grid, start, goal, **kw)
+    assert again.path == r.path and again.history_best == r.history_best
+
+
+def test_saco_is_sacodm_with_beta_and_gamma_zero():
+    s = load_scene("open50")
+    a = plan_saco(s.grid, s.start, s.goal, n_iterations=4, seed=11)
+    b = plan_sacodm(s.grid, s.start, s.goal, n_iterations=4, beta=0, gamma=0, seed=11)
+    assert a.path == b.path and a.history_mean == b.history_mean
+    assert np.array_equal(a.field, b.field)
+    assert a.planner == "saco" and plan_sacodm(s.grid, s.start, s.goal, n_iterations=1, seed=1).planner == "sacodm"
+
+
+def test_history_and_pheromone_are_reported():
+    s = load_scene("free50")
+    r = plan_sacodm(s.grid, s.start, s.goal, seed=0, record=True)
+    assert len(r.history_best) == 10 and list(r.history_best) == sorted(r.history_best, reverse=True)
+    assert r.field.shape == (50, 50) and r.field_name == "pheromone"
+    assert len(r.extras["pheromone_history"]) == 10 and len(r.extras["first_raw_paths"]) == 3
+    # pheromone is highest on the best path, lowest on untouched cells
+    on_path = np.mean([r.field[c] for c in r.path])
+    assert on_path > np.median(r.field)
+
+
+def test_callback_sees_every_iteration():
+    s = load_scene("free50")
+    seen = []
+    plan_sacodm(s.grid, s.start, s.goal, n_iterations=4, seed=0, callback=lambda it: seen.append(it.iteration))
+    assert seen == [0, 1, 2, 3]
+
+
+def test_early_stops():
+    s = load_scene("free50")
+    r = plan_sacodm(s.grid, s.start, s.goal, n_iterations=50, stop_ratio=1.5, seed=0)
+    assert r.iterations < 50 and r.length <= 1.5 * octile_distance(s.start, s.goal)
+    assert "reached the target" in r.extras["stop_reason"]
+    r = plan_sacodm(s.grid, s.start, s.goal, n_iterations=50, stop_length=1e9, seed=0)
+    assert r.iterations == 1
+    corridor = Grid.from_ascii("......")   # one possible path: all ants agree at once
+    r = plan_sacodm(corridor, (0, 0), (0, 5), n_iterations=20, stop_when_converged=True, seed=0)
+    assert r.iterations == 1 and "same path" in r.extras["stop_reason"]
+
+
+def test_rolling_memory_forbids_stepping_back():
+    # In a corridor with gamma = 1 rolling, an ant can never turn around: it walks straight.
+    corridor = Grid.from_ascii("..........")
+    r = plan_sacodm(corridor, (0, 0), (0, 9), n_ants=1, n_iterations=1, beta=0, gamma=1, gamma_type="rolling",
+                    processing=False, seed=3)
+    assert r.ant_steps == 9
+    # without memory the same ant wanders back and forth
+    r0 = plan_sacodm(corridor, (0, 0), (0, 9), n_ants=1, n_iterations=1, beta=0, gamma=0, processing=False, seed=3)
+    assert r0.ant_steps > 9
+
+
+def test_first_memory_is_released_after_gamma_steps():
+    # With "first" gamma = 3 the ant cannot step back during its first 3 steps, but may later.
+    corridor = Grid.from_ascii("....................")
+    r = plan_sacodm(corridor, (0, 0), (0, 19), n_ants=1, n_iterations=1, beta=0, gamma=3, gamma_type="first",
+                    processing=False, seed=0, record=True)
+    raw = r.extras["first_raw_paths"][0]
+    assert [c[1] for c in raw[:4]] == [0, 1, 2, 3]              # no turning back at first
+    assert any(b[1] < a[1] for a, b in zip(raw[3:], raw[4:]))    # ... but it does later
+
+
+def test_ant_with_every_neighbour_forbidden_clears_them():
+    # A dead-end pocket: with a long rolling memory the ant gets boxed in and must clear marks.
+    g = Grid.from_ascii("""
+    #######
+    #.....#
+    #.###.#
+    #.#...#
+    #.#####
+    #.....G
+    """.replace("G", "."))
+    r = plan_sacodm(g, (3, 3), (5, 6), n_ants=2, n_iterations=2, gamma=50, gamma_type="rolling", seed=1)
+    assert r.found
+    check_path(g, r.path, (3, 3), (5, 6))
+
+
+def test_adjacent_goal_with_distance_bias_is_taken_without_dividing_by_zero():
+    g = Grid(np.zeros((3, 3), bool))
+    r = plan_sacodm(g, (1, 1), (1, 2), beta=2, n_iterations=1, n_ants=5)
+    assert r.path == ((1, 1), (1, 2)) and r.ant_steps == 5
+
+
+def test_unreachable_goal_is_a_clear_no_path_result():
+    g = Grid.from_ascii("..#..\n..#..")
+    r = plan_sacodm(g, (0, 0), (0, 4), n_iterations=2, max_steps=500)
+    assert not r.found and "at the 500-step cap" in r.message
+    walled = Grid.from_ascii(".#.\n##.\n...")
+    r = plan_sacodm(walled, (0, 0), (2, 2), n_iterations=1, gamma=2)
+    assert not r.found and "walled in" in r.message
+
+
+def test_a_capped_walk_is_reported_but_others_still_count():
+    s = load_scene("free50")
+    r = plan_sacodm(s.grid, s.start, s.goal, beta=0, n_iterations=2, max_steps=5000, seed=0)
+    assert r.found and 0 < r.extras["capped_walks"] < 6
+    assert f"{r.extras['capped_walks']} walk(s) hit the 5000-step cap" in r.message
+
+
+def test_the_three_update_rules_differ():
+    s = load_scene("open50")
+    fields = [plan_sacodm(s.grid, s.start, s.goal, update=u, n_iterations=3, seed=4).field for u in ("AS", "EAS", "rank")]
+    assert not np.allclose(fields[0], fields[1]) and not np.allclose(fields[0], fields[2])
+
+
+@pytest.mark.parametrize("kwargs,fragment", [
+    (dict(rho=0), "rho (evaporation rate) must be in (0, 1]"),
+    (dict(rho=1.01), "rho (evaporation rate) must be in (0, 1]"),
+    (dict(alpha=-1), "alpha must be in [0, inf)"),
+    (dict(beta=-0.5), "beta must be in [0, inf)"),
+    (dict(gamma=-1), "gamma (memory length) must be in [0, inf)"),
+    (dict(n_ants=0), "n_ants must be in [1, inf)"),
+    (dict(n_iterations=0), "n_iterations must be in [1, inf)"),
+    (dict(tau0=0), "tau0 (initial pheromone) must be in (0, inf)"),
+    (dict(update="MMAS"), "unknown update rule 'MMAS'"),
+    (dict(gamma_type="last"), "unknown gamma type 'last'"),
+    (dict(eas_weight=-1), "eas_weight (elitist weight e) must be in [0, inf)"),
+    (dict(max_steps=0), "max_steps must be in [1, inf)"),
+    (dict(stop_ratio=0.5), "stop_ratio must be in [1, inf)"),
+])
+def test_bad_parameters_raise_clear_errors(kwargs, fragment):
+    g = Grid(np.zeros((4, 4), bool))
+    with pytest.raises(ValueError) as err:
+        plan_sacodm(g, (0, 0), (3, 3), **kwargs)
+    assert fragment in str(err.value)
