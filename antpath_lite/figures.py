@@ -262,3 +262,167 @@ def animate_msac(scene: "str | Scene" = "closed50", max_frames: int = 36, every:
         return []
 
     return make_animation(fig, draw, frames), res
+
+
+# -- ACO theory and SACO (notebooks 02 and 03) ----------------------------------------
+def bridge_figure(n_ants: int = 10, n_iterations: int = 50, alpha: float = 2.0, rho: float = 0.1,
+                  length_ratio: float = 2.0, seed: int = 0):
+    """The double bridge: share of ants on the short branch and both pheromone levels."""
+    from .bridge import simulate_bridge
+
+    run = simulate_bridge(n_ants, n_iterations, alpha, rho, length_ratio, seed=seed)
+    import matplotlib.pyplot as plt
+
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(11, 3.8), layout="constrained")
+    it = np.arange(1, n_iterations + 1)
+    a0.plot(it, run.short_share, "-o", color=PATH_COLOURS[0], markersize=3, linewidth=2)
+    a0.axhline(0.5, color="#888888", linestyle=":", linewidth=1)
+    a0.set_ylim(-0.02, 1.02)
+    a0.set_xlabel("iteration")
+    a0.set_ylabel("share of ants on the short branch")
+    a0.set_title("which branch do the ants take?")
+    a1.plot(it, run.tau_short, color=PATH_COLOURS[0], linewidth=2.4, label="short branch")
+    a1.plot(it, run.tau_long, color=PATH_COLOURS[1], linewidth=2.4, linestyle="--",
+            label=f"long branch ({length_ratio:g}x)")
+    a1.set_xlabel("iteration")
+    a1.set_ylabel("pheromone")
+    a1.set_title("pheromone on each branch")
+    a1.legend()
+    verdict = "short" if run.chose_short else "LONG"
+    return fig, (f"after {n_iterations} iterations {run.final_share:.0%} of the ants take the short branch; "
+                 f"the colony settled on the {verdict} branch")
+
+
+def bridge_odds_figure(alphas=(0.5, 1, 1.5, 2, 3, 4, 6), n_seeds: int = 100, **params):
+    """Intensification: how often a colony settles on the short branch, against alpha."""
+    from .bridge import short_branch_odds
+
+    odds = short_branch_odds(alphas, n_seeds=n_seeds, **params)
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 3.6), layout="constrained")
+    ax.plot(alphas, odds, "-o", color=PATH_COLOURS[0], linewidth=2.4, markersize=7)
+    ax.set_ylim(0, 1.05)
+    ax.set_xlabel("alpha (weight of pheromone)")
+    ax.set_ylabel("colonies settling on the short branch")
+    ax.set_title(f"{n_seeds} seeded colonies per alpha")
+    return fig, "share settling short: " + ", ".join(f"alpha {a:g}: {o:.2f}" for a, o in zip(alphas, odds))
+
+
+def sacodm_figure(scene: "str | Scene" = "free50", n_ants: int = 3, n_iterations: int = 10, alpha: float = 2.0,
+                  beta: float = 1.0, rho: float = 0.2, gamma: int = 0, gamma_type: str = "rolling",
+                  update: str = "AS", eas_weight: float = 1.0, seed: int = 0, moves: str = "8"):
+    """SACOdm: pheromone map with the best path, and the convergence curve."""
+    from .planners import plan_sacodm
+    from .plotting import draw_field, plot_history
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    res = plan_sacodm(sc.grid, sc.start, sc.goal, n_ants=n_ants, n_iterations=n_iterations, alpha=alpha,
+                      beta=beta, rho=rho, gamma=gamma, gamma_type=gamma_type, update=update,
+                      eas_weight=eas_weight, seed=seed, moves=moves)
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(12, 5.2), layout="constrained")
+    a0 = fig.add_subplot(1, 2, 1)
+    a1 = fig.add_subplot(1, 2, 2)
+    draw_field(sc.grid, res.field, a0, label="", cmap="magma", log=True)
+    draw_path(a0, res.path, colour=PATH_COLOURS[3], linewidth=2.6, label=f"best ({res.length:.2f})")
+    draw_endpoints(a0, sc.start, sc.goal)
+    a0.legend(loc="lower left", fontsize=9)
+    name = "SACO" if beta == 0 and gamma == 0 else "SACOdm"
+    a0.set_title(f"{name} on {sc.name}: final pheromone (log colour) and best path")
+    opt = sc.optimal_length(moves)
+    plot_history(res, a1, optimal=opt, title="best so far and iteration mean")
+    summary = (f"{name}: best {res.length:.2f} (optimum {opt:.2f}, ratio {res.length / opt:.3f}), "
+               f"{res.ant_steps} ant steps, {res.seconds:.2f} s")
+    if res.extras.get("capped_walks"):
+        summary += f", {res.extras['capped_walks']} walk(s) hit the cap"
+    return fig, summary
+
+
+def processing_demo(scene: "str | Scene" = "free50", seed: int = 0, ant: int = 0, moves: str = "8"):
+    """One raw SACO walk (beta = 0, gamma = 0, first iteration), after cycle removal, after smoothing.
+
+    The thesis' example: 58,895.5 -> 257.6 -> 153.5 (sec. 4.3.3).
+    """
+    from .paths import light_smoothing, path_length, remove_cycles
+    from .planners import plan_sacodm
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    res = plan_sacodm(sc.grid, sc.start, sc.goal, beta=0, gamma=0, n_iterations=1, seed=seed, record=True,
+                      moves=moves)
+    raw = list(res.extras["first_raw_paths"][ant])
+    no_cycles = remove_cycles(raw)
+    smooth = light_smoothing(no_cycles, sc.grid, moves)
+    stages = [("raw walk", raw), ("cycles removed", no_cycles), ("light smoothing", smooth)]
+    fig, axes = _subplots(3, width=4.4, height=4.4)
+    lengths = []
+    for ax, (label, p), colour in zip(axes, stages, (PATH_COLOURS[1], PATH_COLOURS[2], PATH_COLOURS[0])):
+        draw_grid(sc.grid, ax)
+        draw_path(ax, p, colour=colour, linewidth=0.6 if label == "raw walk" else 2.4,
+                  alpha=0.5 if label == "raw walk" else 1.0)
+        draw_endpoints(ax, sc.start, sc.goal, size=10)
+        L = path_length(p)
+        lengths.append(L)
+        ax.set_title(f"{label}: {L:,.1f}")
+    return fig, (f"raw {lengths[0]:,.1f} ({len(raw) - 1:,} steps) -> cycles removed {lengths[1]:,.1f} -> "
+                 f"smoothed {lengths[2]:,.1f}")
+
+
+def update_rules_figure(scene: "str | Scene" = "open50", seeds=range(5), n_iterations: int = 15, **params):
+    """AS vs Elitist vs Rank-based AS: mean best-so-far length over seeded runs."""
+    from .planners import plan_sacodm
+    import matplotlib.pyplot as plt
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    parts = []
+    for (rule, kw), colour in zip((("AS", {}), ("EAS", {"eas_weight": 2.0}), ("rank", {"rank_w": 3})), PATH_COLOURS):
+        curves = np.array([plan_sacodm(sc.grid, sc.start, sc.goal, update=rule, n_iterations=n_iterations,
+                                       seed=k, **kw, **params).history_best for k in seeds])
+        mean = curves.mean(axis=0)
+        label = {"AS": "Ant System", "EAS": "Elitist AS (e = 2)", "rank": "Rank-based AS (w = 3)"}[rule]
+        ax.plot(np.arange(1, n_iterations + 1), mean, "-o", color=colour, linewidth=2.2, markersize=4, label=label)
+        parts.append(f"{rule} {mean[-1]:.2f}")
+    ax.axhline(sc.optimal_length(params.get("moves", "8")), color="black", linestyle="--", linewidth=1.4,
+               label="optimum")
+    ax.set_xlabel("iteration")
+    ax.set_ylabel(f"best so far (mean of {len(list(seeds))} seeds)")
+    ax.set_title(f"update rules on {sc.name}")
+    ax.legend()
+    return fig, "final mean best: " + ", ".join(parts)
+
+
+def animate_pheromone(scene: "str | Scene" = "open50", n_iterations: int = 20, **params):
+    """Pheromone building up over the iterations, with each iteration's best ant path."""
+    from .animation import make_animation
+    from .planners import plan_sacodm
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    res = plan_sacodm(sc.grid, sc.start, sc.goal, n_iterations=n_iterations, record=True, **params)
+    frames = list(zip(range(n_iterations), res.extras["pheromone_history"], res.extras["iteration_paths"]))
+    fig, (ax,) = _subplots(1, width=6.0, height=5.6)
+    vmax = max(float(p.max()) for _, p, _ in frames)
+
+    def draw(frame):
+        it, tau, paths = frame
+        ax.clear()
+        from matplotlib.colors import LogNorm
+        data = np.ma.masked_where(sc.grid.occupancy, tau)
+        h, w = sc.grid.shape
+        import matplotlib
+        cm = matplotlib.colormaps["magma"].with_extremes(bad=OBSTACLE_COLOUR_FOR_ANIM)
+        ax.imshow(data, cmap=cm, norm=LogNorm(vmin=max(1e-6, float(data.min())), vmax=vmax),
+                  interpolation="nearest", extent=(-0.5, w - 0.5, h - 0.5, -0.5))
+        found = [p for p in paths if p]
+        if found:
+            best = min(found, key=len)
+            draw_path(ax, best, colour=PATH_COLOURS[3], linewidth=2.2)
+        draw_endpoints(ax, sc.start, sc.goal, size=10)
+        ax.set_title(f"iteration {it + 1}: pheromone (log scale) and this iteration's shortest ant")
+        return []
+
+    return make_animation(fig, draw, frames, interval_ms=300), res
+
+
+OBSTACLE_COLOUR_FOR_ANIM = "#3a3a3a"

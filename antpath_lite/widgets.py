@@ -157,3 +157,37 @@ def msac_explorer(scene: str = "closed50") -> Explorer:
         "processing": checkbox("path processing", True),
         "seed": int_slider("seed", 0, 0, 20),
     })
+
+
+# -- notebooks 02 and 03 ---------------------------------------------------------------
+def bridge_explorer() -> Explorer:
+    """The double bridge with sliders for alpha, rho, ants, length ratio and seed (notebook 02)."""
+    from .figures import bridge_figure
+
+    return Explorer(bridge_figure, {
+        "alpha": slider("alpha", 2.0, 0.0, 6.0, 0.25),
+        "rho": slider("rho (evaporation)", 0.1, 0.01, 1.0, 0.01),
+        "n_ants": int_slider("ants per iteration", 10, 1, 100),
+        "n_iterations": int_slider("iterations", 50, 5, 200, 5),
+        "length_ratio": slider("long / short length", 2.0, 1.0, 4.0, 0.1),
+        "seed": int_slider("seed", 0, 0, 50),
+    })
+
+
+def sacodm_explorer(scene: str = "free50") -> Explorer:
+    """Every SACOdm parameter on a control, the thesis' values as defaults (notebook 03)."""
+    from .figures import sacodm_figure
+
+    return Explorer(sacodm_figure, {
+        "scene": scene_dropdown(scene, static_only=True),
+        "alpha": slider("alpha (pheromone)", 2.0, 0.0, 5.0, 0.25),
+        "beta": slider("beta (distance)", 1.0, 0.0, 5.0, 0.25),
+        "rho": slider("rho (evaporation)", 0.2, 0.05, 1.0, 0.05),
+        "gamma": int_slider("gamma (memory)", 0, 0, 100),
+        "gamma_type": dropdown("gamma type", ["rolling", "first"], "rolling"),
+        "n_ants": int_slider("ants", 3, 1, 20),
+        "n_iterations": int_slider("iterations", 10, 1, 50),
+        "update": dropdown("update rule", [("Ant System", "AS"), ("Elitist AS", "EAS"), ("Rank-based AS", "rank")], "AS"),
+        "eas_weight": slider("elitist weight e", 1.0, 0.0, 5.0, 0.5),
+        "seed": int_slider("seed", 0, 0, 20),
+    })

@@ -88,3 +88,61 @@ def test_msac_animation_records_frames_and_meeting():
     anim, _ = animate_msac("open50", max_frames=8, max_iterations=1)
     assert len(list(anim.new_frame_seq())) == 8
     plt.close("all")
+
+
+def test_bridge_explorer_reacts_to_alpha_and_ratio():
+    from antpath_lite.widgets import bridge_explorer
+
+    ex = bridge_explorer()
+    assert "settled on the short branch" in ex.summary
+    ex.controls["alpha"].value = 0.0        # pheromone ignored: about half on each branch
+    share = int(ex.summary.split("iterations ")[1].split("%")[0])
+    assert 20 <= share <= 80
+    plt.close("all")
+
+
+def test_bridge_model_finds_the_short_branch_and_validates():
+    from antpath_lite.bridge import short_branch_odds, simulate_bridge
+
+    run = simulate_bridge(n_ants=20, n_iterations=60, alpha=2, rho=0.1, seed=3)
+    assert run.chose_short and run.final_share > 0.9
+    assert simulate_bridge(seed=5).short_share.tolist() == simulate_bridge(seed=5).short_share.tolist()
+    odds = short_branch_odds([0.5, 6.0], n_seeds=40, n_ants=5, n_iterations=40, rho=0.1)
+    assert odds[0] >= odds[1]               # greedier colonies lock in on the long branch more often
+    with pytest.raises(ValueError, match="rho"):
+        simulate_bridge(rho=0)
+    with pytest.raises(ValueError, match="length_ratio must be in"):
+        simulate_bridge(length_ratio=0.5)
+
+
+def test_sacodm_explorer_redraws_on_every_control():
+    from antpath_lite.widgets import sacodm_explorer
+
+    ex = sacodm_explorer("free50")
+    assert ex.summary.startswith("SACOdm: best") and "optimum 65.05" in ex.summary
+    seen = {ex.summary}
+    for name, value in [("beta", 0.0), ("gamma", 5), ("gamma_type", "first"), ("update", "rank"),
+                        ("rho", 0.5), ("alpha", 1.0), ("n_ants", 5), ("n_iterations", 4), ("seed", 3)]:
+        ex.controls[name].value = value
+        seen.add(ex.summary)
+    assert ex.redraws == 10 and len(seen) >= 6
+    plt.close("all")
+
+
+def test_processing_demo_shrinks_the_raw_walk():
+    from antpath_lite.figures import processing_demo
+
+    fig, summary = processing_demo("free50", seed=0)
+    import re
+
+    raw, cut, smooth = [float(x.replace(",", "")) for x in re.findall(r"[\d,]+\.\d", summary)]
+    plt.close(fig)
+    assert raw > cut > smooth >= 65.05
+
+
+def test_pheromone_animation_has_one_frame_per_iteration():
+    from antpath_lite.figures import animate_pheromone
+
+    anim, res = animate_pheromone("open50", n_iterations=4, seed=0)
+    assert len(list(anim.new_frame_seq())) == 4 == len(res.extras["pheromone_history"])
+    plt.close("all")

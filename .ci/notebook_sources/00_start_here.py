@@ -66,9 +66,9 @@ scene_explorer()
 |---|---|
 | `00_start_here` | this page: what the collection is and how to use it |
 | `01_grids_and_scenes` | occupancy grids, configuration space, move rules, the scene library, wavefront and A* |
-| `02_aco_theory` | how real ants find short paths; Ant System, Elitist and Rank-based AS *(coming)* |
-| `03_saco_vs_sacodm` | pheromone ants with distance bias and memory, against the thesis' tables *(coming)* |
-| `04_msac_scout_ants` | scout ants, the three tabu tables, dead ends *(coming)* |
+| `02_aco_theory` | how real ants find short paths (the double bridge); Ant System, Elitist and Rank-based AS |
+| `03_saco_vs_sacodm` | pheromone ants with distance bias and memory, beside the thesis' tables 6.8-6.9 |
+| `04_msac_scout_ants` | scout ants, the three tabu tables, dead ends, tables 6.1-6.7 |
 | `05_rna_navigation` | a robot with a limited view among moving obstacles *(coming)* |
 | `06_reproducing_the_thesis` | every experiment of the thesis beside its numbers *(coming)* |
 

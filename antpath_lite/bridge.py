@@ -1,0 +1,92 @@
+"""The double-bridge experiment: how pheromone finds the shorter of two branches.
+
+Deneubourg et al. (1990) and Goss et al. (1989) let Argentine ants walk from
+their nest to food over a bridge with two branches; when one branch was
+twice as long, after a while nearly all ants used the short one (Dorigo &
+Stuetzle 2004, sec. 1.1). This module is the textbook model of it, with the
+Ant System rules of :mod:`antpath_lite.pheromone`: each iteration every ant
+picks a branch with probability ``tau_b**alpha / sum(tau**alpha)``, the
+pheromone evaporates by ``rho``, and each ant adds ``1 / L_b`` to the branch
+it took, so the short branch is reinforced more per trip.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .pheromone import check_rho
+
+
+@dataclass(frozen=True)
+class BridgeRun:
+    """Per iteration: share of ants on the short branch and the two pheromone levels."""
+
+    short_share: np.ndarray      # (n_iterations,)
+    tau_short: np.ndarray
+    tau_long: np.ndarray
+    length_ratio: float
+
+    @property
+    def final_share(self) -> float:
+        return float(self.short_share[-1])
+
+    @property
+    def chose_short(self) -> bool:
+        """True when the colony ended up preferring the short branch."""
+        return bool(self.tau_short[-1] > self.tau_long[-1])
+
+
+def simulate_bridge(n_ants: int = 10, n_iterations: int = 50, alpha: float = 2.0, rho: float = 0.1,
+                    length_ratio: float = 2.0, tau0: float = 1.0, seed: int | None = 0) -> BridgeRun:
+    """Simulate the double bridge.
+
+    Parameters
+    ----------
+    n_ants : int
+        Ants crossing per iteration.
+    n_iterations : int
+    alpha : float
+        Pheromone weight, >= 0: high values lock in early (intensification).
+    rho : float
+        Evaporation in (0, 1]: high values forget quickly (diversification).
+    length_ratio : float
+        Long branch length / short branch length (>= 1).
+    tau0 : float
+        Initial pheromone on both branches, > 0.
+    seed : int, optional
+
+    Examples
+    --------
+    >>> run = simulate_bridge(n_ants=20, n_iterations=40, seed=1)
+    >>> run.chose_short, run.final_share > 0.8
+    (True, True)
+    """
+    from .planners._common import check_number
+
+    n_ants = check_number("n_ants", n_ants, low=1, integer=True)
+    n_iterations = check_number("n_iterations", n_iterations, low=1, integer=True)
+    alpha = check_number("alpha", alpha, low=0)
+    rho = check_rho(rho)
+    length_ratio = check_number("length_ratio", length_ratio, low=1)
+    tau0 = check_number("tau0", tau0, low=0, low_open=True)
+    rng = np.random.default_rng(seed)
+    tau = np.array([tau0, tau0])
+    lengths = np.array([1.0, length_ratio])
+    share, ts, tl = [], [], []
+    for _ in range(n_iterations):
+        w = tau ** alpha
+        p_short = w[0] / w.sum()
+        on_short = rng.binomial(n_ants, p_short)
+        tau *= 1.0 - rho
+        tau += np.array([on_short, n_ants - on_short]) / lengths
+        share.append(on_short / n_ants)
+        ts.append(tau[0])
+        tl.append(tau[1])
+    return BridgeRun(np.array(share), np.array(ts), np.array(tl), length_ratio)
+
+
+def short_branch_odds(alphas, n_seeds: int = 100, **params) -> np.ndarray:
+    """For each alpha, the fraction of seeded colonies that settle on the short branch."""
+    return np.array([np.mean([simulate_bridge(alpha=a, seed=k, **params).chose_short for k in range(n_seeds)])
+                     for a in alphas])
