@@ -24,6 +24,7 @@ def make_animation(fig, draw_frame: Callable[[Any], Any], frames: Sequence[Any],
     """A FuncAnimation that calls ``draw_frame(frame)`` for each frame."""
     from matplotlib.animation import FuncAnimation
 
+    fig.set_dpi(72)   # embedded frames are PNGs: 72 dpi keeps a notebook well under a few MB
     anim = FuncAnimation(fig, lambda k: draw_frame(frames[k]), frames=len(frames),
                          interval=interval_ms, blit=False, repeat=False)
     return anim

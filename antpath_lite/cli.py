@@ -189,6 +189,59 @@ def cmd_experiments(args) -> int:
     return 0
 
 
+def cmd_navigate(args) -> int:
+    from .rna import navigate_rna
+
+    out = _check_out(args.out, args.force)
+    if out is not None and out.suffix.lower() not in (".gif", ".png"):
+        raise UserError(f"--out must end in .gif (animation) or .png (whole run), got {out.name}")
+    start = parse_cell_arg(args.start, "start")
+    goal = parse_cell_arg(args.goal, "goal")
+    scene = load_scene(args.scene, start=start, goal=goal)
+    if scene.start is None or scene.goal is None:
+        raise UserError(f"{args.scene} is a bare map without start and goal: add --start ROW,COL --goal ROW,COL")
+    if args.obstacles is not None and args.obstacles < 0:
+        raise UserError(f"--obstacles must be >= 0, got {args.obstacles}")
+    moves = Moves.parse(args.moves) if args.moves else _default_moves(args.scene)
+    obstacles = list(scene.obstacles)
+    if args.obstacles:
+        from .figures import random_obstacles
+        obstacles += random_obstacles(scene.grid, args.obstacles, seed=args.seed or 0,
+                                      avoid=(scene.start, scene.goal) + tuple(o.start for o in obstacles))
+    result = navigate_rna(scene, obstacles=obstacles, sensing_range=args.range, planner=args.planner,
+                          moves=moves, seed=args.seed, max_steps=args.max_steps, record=out is not None)
+    if args.json:
+        d = result.to_dict()
+        d.update(scene=scene.name, start=list(scene.start), goal=list(scene.goal), moves=moves.value,
+                 planner=args.planner, range=args.range, moving_obstacles=len(obstacles))
+        print(json.dumps(d))
+    else:
+        print(f"scene:      {scene.name} ({scene.grid.height}x{scene.grid.width}), {len(obstacles)} moving obstacle(s)")
+        print(f"robot:      range {args.range}, local planner {args.planner}, moves {moves.value}")
+        print(f"outcome:    {result.outcome}: {result.message}")
+        print(f"length:     {result.length:.2f} in {len(result.trajectory) - 1} steps")
+        print(f"replans:    {result.replans}, waits: {result.waits}, collisions: {result.collisions}")
+        print(f"time:       {result.seconds:.2f} s")
+    if out is not None:
+        import matplotlib
+        matplotlib.use("Agg")
+        if out.suffix.lower() == ".gif":
+            from .animation import save_gif
+            from .figures import animate_rna
+            anim, _ = animate_rna(scene, max_frames=60, obstacles=obstacles, sensing_range=args.range,
+                                  planner=args.planner, moves=moves, seed=args.seed, max_steps=args.max_steps)
+            save_gif(anim, out)
+        else:
+            from .figures import _subplots, draw_run
+            from .plotting import save_figure
+            fig, (ax,) = _subplots(1, width=7.6, height=5.8)
+            draw_run(ax, scene.grid, result, start=scene.start, goal=scene.goal, title=f"{scene.name}: {result.outcome}")
+            save_figure(fig, out)
+        if not args.json:
+            print(f"figure:     {out}")
+    return 0
+
+
 # -- parser -------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m antpath_lite",
@@ -220,6 +273,21 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--limit", type=int, help="run only the first N scenarios")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=cmd_scen)
+
+    s = sub.add_parser("navigate", help="RNA: a robot with a limited view among moving obstacles")
+    s.add_argument("--scene", required=True, help="built-in scene name, .scene file, Moving AI .map or image")
+    s.add_argument("--range", type=int, default=10, help="sensing range r (window side 2r+1), default 10")
+    s.add_argument("--start", help="ROW,COL (required for a bare .map)")
+    s.add_argument("--goal", help="ROW,COL (required for a bare .map)")
+    s.add_argument("--obstacles", type=int, help="add N seeded random moving obstacles")
+    s.add_argument("--planner", default="msac", choices=["msac", "wavefront"], help="local planner (wavefront: WF-RNA)")
+    s.add_argument("--moves", help="4, 8 or 8-no-cut (default 8; 8-no-cut for a Moving AI .map)")
+    s.add_argument("--seed", type=int, default=0, help="seed for MSAC, the obstacles and their turns")
+    s.add_argument("--max-steps", type=int, help="global step cap (default 4 x cells)")
+    s.add_argument("--out", help="write an animation (.gif) or a picture of the whole run (.png)")
+    s.add_argument("--force", action="store_true", help="replace an existing --out file")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(func=cmd_navigate)
 
     s = sub.add_parser("experiments", help="re-run the thesis' experiment tables (Markdown out)")
     s.add_argument("--table", action="append", help="table id such as 6.4 (repeatable)")

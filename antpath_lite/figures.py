@@ -426,3 +426,186 @@ def animate_pheromone(scene: "str | Scene" = "open50", n_iterations: int = 20, *
 
 
 OBSTACLE_COLOUR_FOR_ANIM = "#3a3a3a"
+
+
+# -- RNA (notebook 05) ---------------------------------------------------------------
+def draw_run(ax, scene_grid: Grid, result, *, start=None, goal=None, obstacles=(), title: str | None = None):
+    """A whole RNA run: scene, trajectory, waits, replans, oscillation marks, obstacle tracks."""
+    from matplotlib.lines import Line2D
+
+    draw_grid(scene_grid, ax)
+    if not getattr(result, "seen", None) is None:
+        unseen = ~result.seen
+        h, w = scene_grid.shape
+        from matplotlib.colors import ListedColormap
+        ax.imshow(np.ma.masked_where(~unseen, np.ones(scene_grid.shape)), cmap=ListedColormap(["#bdbdbd"]),
+                  alpha=0.45, interpolation="nearest", extent=(-0.5, w - 0.5, h - 0.5, -0.5), zorder=1)
+    tracks = {}
+    for rec in result.steps:
+        for k, cells in enumerate(rec.obstacles):
+            tracks.setdefault(k, []).append(np.mean(np.asarray(cells, float), axis=0))
+    for k, pts in tracks.items():
+        pts = np.asarray(pts)
+        ax.plot(pts[:, 1], pts[:, 0], "-", color=PATH_COLOURS[2], linewidth=1.3, alpha=0.8, zorder=3)
+        ax.plot(pts[-1, 1], pts[-1, 0], "o", color=PATH_COLOURS[2], markeredgecolor="black", markersize=8, zorder=6)
+    draw_path(ax, result.trajectory, colour=PATH_COLOURS[0], linewidth=2.8)
+    waits = [rec.position for rec in result.steps if rec.action.startswith("wait")]
+    replans = [rec.position for rec in result.steps if rec.replans]
+    marks = result.steps[-1].oscillation_marks if result.steps else ()
+    if marks:
+        m = np.asarray(marks)
+        ax.plot(m[:, 1], m[:, 0], "x", color=PATH_COLOURS[1], markersize=7, markeredgewidth=2, zorder=5)
+    if waits:
+        wv = np.asarray(waits)
+        ax.plot(wv[:, 1], wv[:, 0], "o", mfc="none", color="black", markersize=12, markeredgewidth=1.8, zorder=7)
+    if replans:
+        rp = np.asarray(replans)
+        ax.plot(rp[:, 1], rp[:, 0], "^", color=PATH_COLOURS[4], markersize=8, zorder=7)
+    start = start if start is not None else result.trajectory[0]
+    draw_endpoints(ax, start, goal)
+    handles = [Line2D([], [], color=PATH_COLOURS[0], linewidth=2.8, label=f"robot ({result.length:.2f})"),
+               Line2D([], [], color=PATH_COLOURS[2], linewidth=1.3, marker="o", markeredgecolor="black",
+                      label="moving obstacles (track, end)"),
+               Line2D([], [], color=PATH_COLOURS[1], marker="x", linestyle="", markeredgewidth=2,
+                      label="oscillation marks"),
+               Line2D([], [], color="black", marker="o", mfc="none", linestyle="", label="waited here"),
+               Line2D([], [], color=PATH_COLOURS[4], marker="^", linestyle="", label="replanned here")]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9)
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def rna_figure(scene: "str | Scene" = "dynamic_crossing", sensing_range: int = 6, planner: str = "msac",
+               oscillation: str = "any", max_replans: int = 5, n_obstacles: int | None = None,
+               speed: float | None = None, seed: int = 0, moves: str = "8"):
+    """Run RNA and draw the whole run (grey: never seen by the robot)."""
+    from .rna import navigate_rna
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    obs = scene_obstacles(sc, n_obstacles, speed, seed)
+    res = navigate_rna(sc, obstacles=obs, sensing_range=sensing_range, planner=planner, oscillation=oscillation,
+                       max_replans=max_replans, seed=seed, moves=moves)
+    fig, (ax,) = _subplots(1, width=7.6, height=5.8)
+    label = "RNA" if planner == "msac" else "WF-RNA"
+    draw_run(ax, sc.grid, res, start=sc.start, goal=sc.goal,
+             title=f"{label} on {sc.name}, range {sensing_range}: {res.outcome}")
+    opt = sc.optimal_length(moves)
+    summary = (f"{res.outcome}: length {res.length:.2f} (optimum with full knowledge {opt:.2f}), "
+               f"{len(res.trajectory) - 1} steps, {res.replans} replans, {res.waits} waits, "
+               f"{res.collisions} collisions, {res.seconds:.2f} s")
+    return fig, summary
+
+
+def scene_obstacles(sc: Scene, n_obstacles: int | None, speed: float | None, seed: int):
+    """The scene's own moving obstacles, or ``n_obstacles`` random ones; ``speed`` overrides speeds."""
+    from dataclasses import replace as dc_replace
+    from .scenes import DynamicObstacle
+
+    if n_obstacles is None:
+        obs = list(sc.obstacles)
+    else:
+        obs = random_obstacles(sc.grid, n_obstacles, seed=seed, avoid=(sc.start, sc.goal))
+    if speed is not None:
+        obs = [dc_replace(o, speed=float(speed)) for o in obs]
+    return obs
+
+
+def random_obstacles(grid: Grid, n: int, seed: int = 0, avoid=(), speeds=(0.5, 2.0)):
+    """``n`` seeded random moving obstacles on free cells, each free to roam the whole grid."""
+    from .scenes import DynamicObstacle
+
+    if n < 0:
+        raise ValueError(f"the number of moving obstacles must be >= 0, got {n}")
+    rng = np.random.default_rng(seed)
+    free = [c for c in grid.free_cells() if c not in set(avoid)]
+    if n > len(free):
+        raise ValueError(f"{n} moving obstacles do not fit on {len(free)} free cells")
+    picks = rng.choice(len(free), size=n, replace=False) if n else []
+    dirs = [(a, b) for a in (-1, 0, 1) for b in (-1, 0, 1) if (a, b) != (0, 0)]
+    out = []
+    for k in picks:
+        d = dirs[int(rng.integers(len(dirs)))]
+        out.append(DynamicObstacle(free[int(k)], d, float(rng.uniform(*speeds)), (0, 0, grid.height - 1, grid.width - 1)))
+    return out
+
+
+def range_study(scene: "str | Scene" = "closed50", ranges=range(10, 19, 2), planner: str = "msac", seed: int = 0,
+                moves: str = "8"):
+    """Path length against sensing range (thesis figs. 6.6-6.8): rows of (range, outcome, length, steps)."""
+    from .rna import navigate_rna
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    rows = []
+    for r in ranges:
+        res = navigate_rna(sc, sensing_range=r, planner=planner, seed=seed, moves=moves, record=False)
+        rows.append((r, res.outcome, res.length, len(res.trajectory) - 1))
+    return rows
+
+
+def range_study_figure(scene: "str | Scene" = "closed50", ranges=range(10, 19, 2), seed: int = 0):
+    """RNA and WF-RNA path length against sensing range, with the full-knowledge optimum."""
+    import matplotlib.pyplot as plt
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    fig, ax = plt.subplots(figsize=(7, 4), layout="constrained")
+    parts = []
+    for planner, colour, label in (("msac", PATH_COLOURS[0], "RNA (MSAC)"), ("wavefront", PATH_COLOURS[1], "WF-RNA")):
+        rows = range_study(sc, ranges, planner, seed)
+        xs = [r for r, o, L, _ in rows if o == "reached"]
+        ys = [L for r, o, L, _ in rows if o == "reached"]
+        ax.plot(xs, ys, "-o", color=colour, linewidth=2.2, markersize=6, label=label)
+        parts.append(f"{label}: " + ", ".join(f"r={r} {L:.1f}" if o == "reached" else f"r={r} {o}"
+                                             for r, o, L, _ in rows))
+    ax.axhline(sc.optimal_length("8"), color="black", linestyle="--", linewidth=1.4, label="optimum, map known")
+    ax.set_xlabel("sensing range r (window side 2r + 1)")
+    ax.set_ylabel("length driven")
+    ax.set_title(f"{sc.name}: path length against sensing range")
+    ax.legend()
+    return fig, "; ".join(parts)
+
+
+def animate_rna(scene: "str | Scene" = "dynamic_crossing", max_frames: int = 40, **params):
+    """The robot's view: known map (grey where unseen), window, local plan, obstacles moving."""
+    from .animation import make_animation, subsample
+    from .plotting import draw_window
+    from .rna import navigate_rna
+
+    sc = load_scene(scene) if isinstance(scene, str) else scene
+    res = navigate_rna(sc, record=True, **params)
+    r = res.params["sensing_range"]
+    frames = subsample(list(enumerate(res.steps)), max_frames)
+    known_at = []
+    known = np.zeros(sc.grid.shape, bool)
+    seen = np.zeros(sc.grid.shape, bool)
+    h, w = sc.grid.shape
+    for k, rec in enumerate(res.steps):
+        for c in rec.new_known:
+            known[c] = True
+        p = rec.position
+        seen[max(0, p[0] - r):p[0] + r + 1, max(0, p[1] - r):p[1] + r + 1] = True
+        known_at.append((known.copy(), seen.copy()))
+    fig, (ax,) = _subplots(1, width=6.2, height=5.6)
+
+    def draw(frame):
+        k, rec = frame
+        kn, sn = known_at[k]
+        ax.clear()
+        draw_grid(Grid(kn), ax, unknown=~sn)
+        traj = res.trajectory[:k + 2]
+        draw_path(ax, traj, colour=PATH_COLOURS[0], linewidth=2.4)
+        if rec.plan:
+            draw_path(ax, rec.plan, colour=PATH_COLOURS[3], linewidth=1.8, style="--")
+        for cells in rec.obstacles:
+            arr = np.asarray(cells)
+            ax.plot(arr[:, 1], arr[:, 0], "s", color=PATH_COLOURS[2], markeredgecolor="black", markersize=7, zorder=7)
+        for c in rec.collision_points:
+            ax.plot(c[1], c[0], "X", color=PATH_COLOURS[1], markersize=10, zorder=8)
+        draw_window(ax, rec.position, r, label=None)
+        if rec.subgoal is not None:
+            ax.plot(rec.subgoal[1], rec.subgoal[0], "P", color=PATH_COLOURS[4], markersize=10, zorder=8)
+        draw_endpoints(ax, sc.start, sc.goal, size=10)
+        ax.set_title(f"t = {rec.time:.1f}: {rec.action}" + (f", {rec.replans} replan(s)" if rec.replans else ""))
+        return []
+
+    return make_animation(fig, draw, frames, interval_ms=200), res

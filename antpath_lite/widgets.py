@@ -191,3 +191,25 @@ def sacodm_explorer(scene: str = "free50") -> Explorer:
         "eas_weight": slider("elitist weight e", 1.0, 0.0, 5.0, 0.5),
         "seed": int_slider("seed", 0, 0, 20),
     })
+
+
+# -- notebook 05 ---------------------------------------------------------------------
+def rna_explorer(scene: str = "dynamic_warehouse") -> Explorer:
+    """Sensing range, obstacle speed and count, oscillation type, local planner, replans (notebook 05)."""
+    from .figures import rna_figure
+
+    def draw(scene, sensing_range, planner, oscillation, max_replans, n_obstacles, speed, seed):
+        n = None if n_obstacles < 0 else n_obstacles
+        return rna_figure(scene, sensing_range=sensing_range, planner=planner, oscillation=oscillation,
+                          max_replans=max_replans, n_obstacles=n, speed=speed, seed=seed)
+
+    return Explorer(draw, {
+        "scene": scene_dropdown(scene),
+        "sensing_range": int_slider("sensing range r", 6, 1, 20),
+        "planner": dropdown("local planner", [("MSAC (RNA)", "msac"), ("wavefront (WF-RNA)", "wavefront")], "msac"),
+        "oscillation": dropdown("oscillation type", [("any earlier cell", "any"), ("previous cell only", "previous")], "any"),
+        "max_replans": int_slider("max replans", 5, 0, 10),
+        "n_obstacles": int_slider("moving obstacles (-1: scene's)", -1, -1, 12),
+        "speed": slider("obstacle speed", 1.0, 0.25, 3.0, 0.25),
+        "seed": int_slider("seed", 0, 0, 20),
+    })

@@ -146,3 +146,31 @@ def test_pheromone_animation_has_one_frame_per_iteration():
     anim, res = animate_pheromone("open50", n_iterations=4, seed=0)
     assert len(list(anim.new_frame_seq())) == 4 == len(res.extras["pheromone_history"])
     plt.close("all")
+
+
+def test_rna_explorer_reacts_to_range_planner_and_obstacles():
+    from antpath_lite.widgets import rna_explorer
+
+    ex = rna_explorer("dynamic_warehouse")
+    assert ex.summary.startswith("reached") and "0 collisions" in ex.summary
+    before = ex.summary
+    ex.controls["sensing_range"].value = 3
+    ex.controls["planner"].value = "wavefront"
+    ex.controls["n_obstacles"].value = 8
+    ex.controls["speed"].value = 2.0
+    assert ex.summary != before and "0 collisions" in ex.summary and ex.redraws == 5
+    plt.close("all")
+
+
+def test_range_study_rows_and_random_obstacles():
+    from antpath_lite.figures import random_obstacles, range_study
+
+    rows = range_study("utrap30", ranges=(4, 12), planner="wavefront")
+    assert [r for r, *_ in rows] == [4, 12] and all(o == "reached" for _, o, _, _ in rows)
+    assert rows[1][2] < rows[0][2]        # seeing the whole trap gives the shorter drive
+    s = load_scene("open50")
+    obs = random_obstacles(s.grid, 5, seed=1, avoid=(s.start, s.goal))
+    assert len(obs) == 5 and all(s.grid.is_free(o.start) for o in obs)
+    assert random_obstacles(s.grid, 5, seed=1, avoid=(s.start, s.goal)) == obs
+    with pytest.raises(ValueError, match="must be >= 0"):
+        random_obstacles(s.grid, -1)

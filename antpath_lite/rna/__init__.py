@@ -1,0 +1,11 @@
+"""RNA: robot navigation in a dynamic, unknown environment (Zhu et al. 2011; thesis sec. 6).
+
+``world`` holds the true scene and the moving obstacles; ``navigator`` the
+robot: sensing window, local subgoal, MSAC or wavefront local planning,
+collision prediction, oscillation handling and the outcome.
+"""
+from .navigator import NavigationResult, StepRecord, navigate_rna, predict_collisions
+from .world import MovingObstacle, World, count_collisions
+
+__all__ = ["navigate_rna", "NavigationResult", "StepRecord", "predict_collisions", "World",
+           "MovingObstacle", "count_collisions"]
