@@ -56,8 +56,8 @@ def exact_comparison_figure(scene: "str | Scene" = "closed50", moves: str = "8",
     plot_scene(grid, ax1, paths={"wavefront": wf}, field=wf.field, field_label="cost to goal",
                start=sc.start, goal=sc.goal, title="wavefront: cost to goal", legend=False)
     if wf.found:
-        summary = (f"wavefront {wf.length:.2f}, A* {a.length:.2f} (equal: {math.isclose(wf.length, a.length)}), "
-                   f"A* expanded {a.expanded} of {grid.n_free} free cells")
+        summary = (f"R = {radius:g}: wavefront {wf.length:.2f}, A* {a.length:.2f} "
+                   f"(equal: {math.isclose(wf.length, a.length)}), A* expanded {a.expanded} of {grid.n_free} free cells")
     else:
         summary = (f"no path: a robot of radius {radius:g} no longer fits through the narrowest passage "
                    f"({moves.value} moves); try a smaller R")
@@ -288,9 +288,11 @@ def bridge_figure(n_ants: int = 10, n_iterations: int = 50, alpha: float = 2.0, 
     a1.set_ylabel("pheromone")
     a1.set_title("pheromone on each branch")
     a1.legend()
+    fig.suptitle(f"double bridge: {n_ants} ants, alpha = {alpha:g}, rho = {rho:g}, long / short = {length_ratio:g}, "
+                 f"seed {seed}", fontsize=11)
     verdict = "short" if run.chose_short else "LONG"
-    return fig, (f"after {n_iterations} iterations {run.final_share:.0%} of the ants take the short branch; "
-                 f"the colony settled on the {verdict} branch")
+    return fig, (f"alpha {alpha:g}, rho {rho:g}: after {n_iterations} iterations {run.final_share:.0%} of the ants "
+                 f"take the short branch (mean {run.short_share.mean():.1%}); the colony settled on the {verdict} branch")
 
 
 def bridge_odds_figure(alphas=(0.5, 1, 1.5, 2, 3, 4, 6), n_seeds: int = 100, **params):
@@ -332,7 +334,8 @@ def sacodm_figure(scene: "str | Scene" = "free50", n_ants: int = 3, n_iterations
     name = "SACO" if beta == 0 and gamma == 0 else "SACOdm"
     a0.set_title(f"{name} on {sc.name}: final pheromone (log colour) and best path")
     opt = sc.optimal_length(moves)
-    plot_history(res, a1, optimal=opt, title="best so far and iteration mean")
+    plot_history(res, a1, optimal=opt, title=f"{n_ants} ants: alpha {alpha:g}, beta {beta:g}, rho {rho:g}, "
+                                             f"gamma {gamma} ({gamma_type}), {update}")
     summary = (f"{name}: best {res.length:.2f} (optimum {opt:.2f}, ratio {res.length / opt:.3f}), "
                f"{res.ant_steps} ant steps, {res.seconds:.2f} s")
     if res.extras.get("capped_walks"):

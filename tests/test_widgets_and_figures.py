@@ -14,7 +14,7 @@ def test_scene_explorer_redraws_on_each_control():
     opt = load_scene("closed50").optimal
     ex = scene_explorer(scene="closed50", moves="8", radius=0.0)
     first = ex.summary
-    assert ex.redraws == 1 and f"wavefront {opt['8']:.2f}, A* {opt['8']:.2f}" in first
+    assert ex.redraws == 1 and f"R = 0: wavefront {opt['8']:.2f}, A* {opt['8']:.2f}" in first
     ex.controls["moves"].value = "4"
     assert ex.redraws == 2 and f"wavefront {opt['4']:.2f}" in ex.summary
     ex.controls["scene"].value = "rooms41"
@@ -97,6 +97,7 @@ def test_bridge_explorer_reacts_to_alpha_and_ratio():
     assert "settled on the short branch" in ex.summary
     ex.controls["alpha"].value = 0.0        # pheromone ignored: about half on each branch
     share = int(ex.summary.split("iterations ")[1].split("%")[0])
+    assert ex.summary.startswith("alpha 0, rho 0.1")
     assert 20 <= share <= 80
     plt.close("all")
 
