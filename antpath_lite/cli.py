@@ -182,6 +182,9 @@ def cmd_experiments(args) -> int:
         raise UserError(f"unknown table {unknown[0]!r}; choose one of {', '.join(table_ids())}")
     tables = [run_table(t, args.runs, args.seed, progress=not args.quiet) for t in ids]
     text = report_markdown(tables)
+    if args.all:
+        from .experiments import comparison_markdown, range_markdown
+        text += "\n" + comparison_markdown(args.runs or 10, args.seed) + "\n\n" + range_markdown(seed=args.seed) + "\n"
     print(text)
     if out is not None:
         out.write_text(text)
@@ -242,6 +245,17 @@ def cmd_navigate(args) -> int:
     return 0
 
 
+def cmd_bench(args) -> int:
+    from .benchmark import bench_markdown
+
+    out = _check_out(args.out, args.force)
+    text = bench_markdown(quick=args.quick)
+    print(text)
+    if out is not None:
+        out.write_text(text)
+    return 0
+
+
 # -- parser -------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m antpath_lite",
@@ -288,6 +302,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--force", action="store_true", help="replace an existing --out file")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=cmd_navigate)
+
+    s = sub.add_parser("bench", help="speed: exact search vs pathfinding, ant planners vs the thesis, slider latency")
+    s.add_argument("--quick", action="store_true", help="fewer repeats (about half a minute)")
+    s.add_argument("--out", help="also write the Markdown tables to this file")
+    s.add_argument("--force", action="store_true", help="replace an existing --out file")
+    s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("experiments", help="re-run the thesis' experiment tables (Markdown out)")
     s.add_argument("--table", action="append", help="table id such as 6.4 (repeatable)")

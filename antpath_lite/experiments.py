@@ -288,6 +288,59 @@ def run_tables(ids: Sequence[str] | None = None, runs: int | None = None, seed: 
     return [run_table(t, runs, seed, progress) for t in (ids or table_ids())]
 
 
+#: The thesis' best-known length per scene (its free scene's octile distance; the shortest
+#: path it reports on scene 1; the best it found on scene 2), for "mean / best known".
+THESIS_BEST_KNOWN = {"free scene": 65.05, "scene 1": 73.84, "scene 2": 132.41}
+
+#: MSAC vs SACOdm (thesis sec. 6.3): the thesis' numbers (s, mean, min) for each scene.
+COMPARISON = (
+    ("free50", "free scene", {"beta": 1.0, "n_iterations": 10, "gamma": 0},
+     (0.145, 65.05, 65.05), (15.79, 95.17, 87.88)),
+    ("open50", "scene 1", {"beta": 1.0, "n_iterations": 10, "gamma": 1, "gamma_type": "rolling", "update": "EAS"},
+     (0.100, 73.84, 73.84), (15.54, 94.92, 87.98)),
+    ("closed50", "scene 2", {"beta": 1.0, "n_iterations": 5, "gamma": 50, "gamma_type": "rolling", "update": "EAS"},
+     (3.682, 146.95, 136.75), (41.39, 146.55, 132.41)),
+)
+
+
+def comparison_markdown(runs: int = 5, seed: int = 0) -> str:
+    """MSAC (MAX 3, m 4) against SACOdm at its best thesis settings on the three scenes (thesis sec. 6.3)."""
+    from .planners import plan_msac, plan_sacodm
+
+    lines = ["### MSAC vs SACOdm (thesis sec. 6.3)", "",
+             f"{runs} seeded runs each; mean / best known uses our optimum for us and the thesis' best length "
+             "for its scenes.", "",
+             "| scene | planner | our s | our mean | our min | our mean / optimum | thesis s | thesis mean | "
+             "thesis min | thesis mean / best known |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for scene_name, thesis_scene, saco_params, t_msac, t_saco in COMPARISON:
+        sc = load_scene(scene_name)
+        opt = sc.optimal["8"]
+        best = THESIS_BEST_KNOWN[thesis_scene]
+        for label, fn, kw, thesis in (("MSAC", plan_msac, {}, t_msac),
+                                      ("SACOdm", plan_sacodm, {**SACO_BASE, **saco_params}, t_saco)):
+            res = [fn(sc.grid, sc.start, sc.goal, seed=seed + i, **kw) for i in range(runs)]
+            L = [r.length for r in res if r.found]
+            lines.append(f"| {scene_name} | {label} | {statistics.fmean(r.seconds for r in res):.3f} | "
+                         f"{_f(statistics.fmean(L))} | {_f(min(L))} | {_f(statistics.fmean(L) / opt, 3)} | "
+                         f"{thesis[0]:.3f} | {thesis[1]:.2f} | {thesis[2]:.2f} | {thesis[1] / best:.3f} |")
+    return "\n".join(lines)
+
+
+def range_markdown(ranges=range(10, 19, 2), seed: int = 0) -> str:
+    """RNA and WF-RNA on the closed scene against sensing range (thesis figs. 6.6-6.9)."""
+    from .figures import range_study
+
+    sc = load_scene("closed50")
+    a = range_study(sc, ranges, "msac", seed)
+    b = range_study(sc, ranges, "wavefront", seed)
+    lines = ["### RNA: path length against sensing range, closed scene (thesis figs. 6.6-6.9)", "",
+             f"Optimum with the map known: {sc.optimal['8']:.2f}.", "",
+             "| range | RNA outcome | RNA length | WF-RNA outcome | WF-RNA length |", "|---|---|---|---|---|"]
+    for (r, o1, l1, _), (_, o2, l2, _) in zip(a, b):
+        lines.append(f"| {r} | {o1} | {l1:.2f} | {o2} | {l2:.2f} |")
+    return "\n".join(lines)
+
+
 def report_markdown(tables: Sequence[ExperimentTable]) -> str:
     """A Markdown report of several tables, with a header saying what it is."""
     total = sum(t.seconds for t in tables)

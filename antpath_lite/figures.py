@@ -612,3 +612,37 @@ def animate_rna(scene: "str | Scene" = "dynamic_crossing", max_frames: int = 40,
         return []
 
     return make_animation(fig, draw, frames, interval_ms=200), res
+
+
+
+# -- the reproduction notebook (06) -----------------------------------------------------
+def table_figure(table, what: str = "both"):
+    """One thesis table, ours beside the thesis': time per search (log) and mean length / best known."""
+    import matplotlib.pyplot as plt
+    from .experiments import THESIS_BEST_KNOWN
+
+    rows = table.rows
+    labels = [r.label for r in rows]
+    x = np.arange(len(rows))
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(11, 3.6), layout="constrained")
+    ours_t = [r.mean_seconds for r in rows]
+    thesis_t = [r.thesis[0] if r.thesis[0] is not None else np.nan for r in rows]
+    a0.bar(x - 0.2, ours_t, 0.4, color=PATH_COLOURS[0], label="ours (Python)")
+    a0.bar(x + 0.2, thesis_t, 0.4, color=PATH_COLOURS[1], label="thesis (MATLAB, 2010 laptop)")
+    a0.set_yscale("log")
+    a0.set_ylabel("seconds per search")
+    a0.set_xticks(x, labels, rotation=15, fontsize=9)
+    a0.legend(fontsize=8)
+    best = THESIS_BEST_KNOWN.get(table.spec.thesis_scene)
+    ours_r = [r.mean_ratio for r in rows]
+    thesis_r = [r.thesis[1] / best if r.thesis[1] is not None and best else np.nan for r in rows]
+    a1.bar(x - 0.2, ours_r, 0.4, color=PATH_COLOURS[0], label="ours: mean / our optimum")
+    a1.bar(x + 0.2, thesis_r, 0.4, color=PATH_COLOURS[1], label="thesis: mean / its best known")
+    a1.axhline(1.0, color="black", linewidth=1)
+    a1.set_ylabel("mean length / best known")
+    a1.set_xticks(x, labels, rotation=15, fontsize=9)
+    a1.set_ylim(0.9, max([v for v in ours_r + thesis_r if np.isfinite(v)] + [1.2]) * 1.08)
+    a1.legend(fontsize=8)
+    fig.suptitle(f"Table {table.spec.table_id}: {table.spec.title}", fontsize=11)
+    return fig, f"table {table.spec.table_id}: " + ", ".join(
+        f"{r.label} {r.mean_seconds:.3f} s, ratio {r.mean_ratio:.3f}" for r in rows)

@@ -16,28 +16,18 @@ from bisect import bisect_right
 
 import numpy as np
 
+from antpath_lite.benchmark import saco_table
 from antpath_lite.pheromone import cumulative_weights, goal_bias
 from antpath_lite.planners import plan_sacodm
 from antpath_lite.scenes import load_scene
 
-SETTINGS = [
-    ("6.8", "free50", "beta = 0 (SACO)", dict(n_ants=3, n_iterations=10, rho=0.2, alpha=2, beta=0, gamma=0), 109.97),
-    ("6.8", "free50", "beta = 1 (SACOdm)", dict(n_ants=3, n_iterations=10, rho=0.2, alpha=2, beta=1, gamma=0), 15.79),
-    ("6.10", "open50", "gamma = 1 first", dict(n_ants=3, n_iterations=5, rho=0.2, alpha=2, beta=1, gamma=1,
-                                               gamma_type="first"), 10.89),
-    ("6.10", "open50", "gamma = 1 rolling", dict(n_ants=3, n_iterations=5, rho=0.2, alpha=2, beta=1, gamma=1,
-                                                 gamma_type="rolling"), 9.26),
-]
-
-
-def thesis_table(runs: int = 10) -> str:
-    lines = ["| table | scene | setting | our median s/run | thesis s/run (MATLAB) | thesis / ours |",
-             "|---|---|---|---|---|---|"]
-    for tid, scene, label, params, thesis_s in SETTINGS:
-        s = load_scene(scene)
-        times = [plan_sacodm(s.grid, s.start, s.goal, seed=k, **params).seconds for k in range(runs)]
-        med = statistics.median(times)
-        lines.append(f"| {tid} | {scene} | {label} | {med:.3f} | {thesis_s:.2f} | {thesis_s / med:.0f}x |")
+def sacodm_quality(runs: int = 10) -> str:
+    """Median length / optimum of SACOdm at the thesis' settings (table 6.8, beta = 1) on three scenes."""
+    lines = ["| scene | median length / optimum (3 ants, 10 it., alpha 2, beta 1, rho 0.2) |", "|---|---|"]
+    for name in ("free50", "open50", "closed50"):
+        s = load_scene(name)
+        ratios = [plan_sacodm(s.grid, s.start, s.goal, seed=k).length / s.optimal["8"] for k in range(runs)]
+        lines.append(f"| {name} | {statistics.median(ratios):.4f} |")
     return "\n".join(lines)
 
 
@@ -100,6 +90,8 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=10)
     args = ap.parse_args()
-    print(thesis_table(args.runs))
+    print(saco_table(args.runs))
+    print()
+    print(sacodm_quality(args.runs))
     print()
     print(walker_comparison())

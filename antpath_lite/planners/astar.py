@@ -48,17 +48,13 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
     grid, start, goal, moves = prepare(grid, start, goal, moves)
     t0 = time.perf_counter()
     adjacency = grid.neighbour_table(moves).adjacency
-    w = grid.width
-    gr, gc = goal
-    four = moves is Moves.FOUR
-    d_diag = SQRT2 - 2.0
-
-    def h(i: int) -> float:
-        dr = abs(i // w - gr)
-        dc = abs(i % w - gc)
-        if four:
-            return dr + dc
-        return dr + dc + d_diag * (dr if dr < dc else dc)
+    # The heuristic of every cell at once (numpy), so the inner loop only indexes a list.
+    rows, cols = np.divmod(np.arange(grid.n_cells), grid.width)
+    dr, dc = np.abs(rows - goal[0]), np.abs(cols - goal[1])
+    if moves is Moves.FOUR:
+        h = (dr + dc).astype(float).tolist()
+    else:
+        h = (dr + dc + (SQRT2 - 2.0) * np.minimum(dr, dc)).tolist()
 
     n = grid.n_cells
     s, g = grid.index(start), grid.index(goal)
@@ -66,7 +62,7 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
     parent = [-1] * n
     closed = bytearray(n)
     gval[s] = 0.0
-    heap = [(h(s), 0.0, s)]
+    heap = [(h[s], 0.0, s)]
     expanded = 0
     push, pop = heapq.heappush, heapq.heappop
     while heap:
@@ -83,7 +79,7 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
             if ng < gval[j]:
                 gval[j] = ng
                 parent[j] = i
-                push(heap, (ng + h(j), -ng, j))
+                push(heap, (ng + h[j], -ng, j))
     path = None
     if closed[g]:
         cells = [g]
