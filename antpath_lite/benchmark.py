@@ -136,6 +136,19 @@ def saco_table(runs: int = 10) -> str:
     return "\n".join(lines)
 
 
+def quality_table(planner: str, runs: int = 20, scenes=("free50", "open50", "closed50"), **params) -> str:
+    """Median length / optimum of a planner over ``runs`` seeds on each scene (8-connected)."""
+    from .planners import get_planner
+
+    fn = get_planner(planner)
+    lines = [f"| scene | {planner}: median length / optimum over {runs} seeds |", "|---|---|"]
+    for name in scenes:
+        s = load_scene(name)
+        ratios = [fn(s.grid, s.start, s.goal, seed=k, **params).length / s.optimal["8"] for k in range(runs)]
+        lines.append(f"| {name} | {statistics.median(ratios):.4f} |")
+    return "\n".join(lines)
+
+
 def _explorers():
     from . import widgets
 

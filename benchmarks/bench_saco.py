@@ -16,20 +16,9 @@ from bisect import bisect_right
 
 import numpy as np
 
-from antpath_lite.benchmark import saco_table
+from antpath_lite.benchmark import quality_table, saco_table
 from antpath_lite.pheromone import cumulative_weights, goal_bias
-from antpath_lite.planners import plan_sacodm
 from antpath_lite.scenes import load_scene
-
-def sacodm_quality(runs: int = 10) -> str:
-    """Median length / optimum of SACOdm at the thesis' settings (table 6.8, beta = 1) on three scenes."""
-    lines = ["| scene | median length / optimum (3 ants, 10 it., alpha 2, beta 1, rho 0.2) |", "|---|---|"]
-    for name in ("free50", "open50", "closed50"):
-        s = load_scene(name)
-        ratios = [plan_sacodm(s.grid, s.start, s.goal, seed=k).length / s.optimal["8"] for k in range(runs)]
-        lines.append(f"| {name} | {statistics.median(ratios):.4f} |")
-    return "\n".join(lines)
-
 
 def _walk_python(cum, idx, s, g, rng, n_ants, cap):
     steps = 0
@@ -92,6 +81,6 @@ if __name__ == "__main__":
     args = ap.parse_args()
     print(saco_table(args.runs))
     print()
-    print(sacodm_quality(args.runs))
+    print(quality_table("sacodm", args.runs))
     print()
     print(walker_comparison())
