@@ -2,8 +2,9 @@
 
 A re-implementation of the planners of a 2014 Brno master's thesis ("Robot
 path planning by means of ant algorithms"): SACO and SACOdm after Garcia et
-al. (2009), MSAC and RNA after Zhu et al. (2011), with exact baselines
-(wavefront, A*).
+al. (2009) (:func:`plan_saco`, :func:`plan_sacodm`), MSAC and RNA after Zhu
+et al. (2011) (:func:`plan_msac`, :func:`navigate_rna`), with exact baselines
+(:func:`plan_wavefront`, :func:`plan_astar`).
 
 Importing the package does not import matplotlib; only drawing does.
 
@@ -19,7 +20,8 @@ from __future__ import annotations
 from .grid import Grid, Moves
 from .paths import (InvalidPathError, check_path, light_smoothing, octile_distance,
                     path_length, process_path, remove_cycles)
-from .planners import PLANNERS, get_planner, plan_astar, plan_wavefront
+from .planners import PLANNERS, get_planner, plan_astar, plan_msac, plan_saco, plan_sacodm, plan_wavefront
+from .rna import NavigationResult, navigate_rna
 from .results import PlanResult
 from .scenes import (DynamicObstacle, Scene, SceneFormatError, list_scenes, load_scene,
                      random_scene, save_scene)
@@ -35,6 +37,7 @@ def plan(planner: str, grid: Grid, start, goal, **params) -> PlanResult:
 __all__ = [
     "Grid", "Moves", "PlanResult", "Scene", "DynamicObstacle", "SceneFormatError",
     "InvalidPathError", "PLANNERS", "get_planner", "plan", "plan_astar", "plan_wavefront",
+    "plan_saco", "plan_sacodm", "plan_msac", "navigate_rna", "NavigationResult",
     "check_path", "path_length", "octile_distance", "remove_cycles", "light_smoothing",
     "process_path", "list_scenes", "load_scene", "save_scene", "random_scene",
 ]

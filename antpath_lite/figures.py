@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from .grid import Grid, Moves
-from .plotting import PATH_COLOURS, draw_endpoints, draw_grid, draw_path, plot_scene
+from .plotting import OBSTACLE_COLOUR, PATH_COLOURS, draw_endpoints, draw_grid, draw_path, plot_scene
 from .scenes import Scene, list_scenes, load_scene
 
 
@@ -223,7 +223,7 @@ def msac_processing_figure(scene: "str | Scene" = "closed50", seed: int = 0, **p
     return fig, "MSAC path length with processing " + ", ".join(parts)
 
 
-def record_msac(scene: "str | Scene" = "closed50", every: int = 1, **params) -> tuple[list, Scene, Any]:
+def record_msac(scene: "str | Scene" = "closed50", every: int = 1, **params) -> tuple:
     """Run MSAC and keep one frame per ``every`` steps: positions, territory, dead ends."""
     from .planners import plan_msac
 
@@ -414,7 +414,7 @@ def animate_pheromone(scene: "str | Scene" = "open50", n_iterations: int = 20, *
         data = np.ma.masked_where(sc.grid.occupancy, tau)
         h, w = sc.grid.shape
         import matplotlib
-        cm = matplotlib.colormaps["magma"].with_extremes(bad=OBSTACLE_COLOUR_FOR_ANIM)
+        cm = matplotlib.colormaps["magma"].with_extremes(bad=OBSTACLE_COLOUR)
         ax.imshow(data, cmap=cm, norm=LogNorm(vmin=max(1e-6, float(data.min())), vmax=vmax),
                   interpolation="nearest", extent=(-0.5, w - 0.5, h - 0.5, -0.5))
         found = [p for p in paths if p]
@@ -428,8 +428,6 @@ def animate_pheromone(scene: "str | Scene" = "open50", n_iterations: int = 20, *
     return make_animation(fig, draw, frames, interval_ms=300), res
 
 
-OBSTACLE_COLOUR_FOR_ANIM = "#3a3a3a"
-
 
 # -- RNA (notebook 05) ---------------------------------------------------------------
 def draw_run(ax, scene_grid: Grid, result, *, start=None, goal=None, obstacles=(), title: str | None = None):
@@ -437,7 +435,7 @@ def draw_run(ax, scene_grid: Grid, result, *, start=None, goal=None, obstacles=(
     from matplotlib.lines import Line2D
 
     draw_grid(scene_grid, ax)
-    if not getattr(result, "seen", None) is None:
+    if result.seen is not None:
         unseen = ~result.seen
         h, w = scene_grid.shape
         from matplotlib.colors import ListedColormap
@@ -503,7 +501,6 @@ def rna_figure(scene: "str | Scene" = "dynamic_crossing", sensing_range: int = 6
 def scene_obstacles(sc: Scene, n_obstacles: int | None, speed: float | None, seed: int):
     """The scene's own moving obstacles, or ``n_obstacles`` random ones; ``speed`` overrides speeds."""
     from dataclasses import replace as dc_replace
-    from .scenes import DynamicObstacle
 
     if n_obstacles is None:
         obs = list(sc.obstacles)

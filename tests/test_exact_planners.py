@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given
 
-from antpath_lite.grid import Grid, Moves
+from antpath_lite.grid import Grid
 from antpath_lite.paths import check_path, octile_distance, path_length
 from antpath_lite.planners import EXACT_PLANNERS, PLANNERS, get_planner, plan_astar, plan_wavefront
 

@@ -11,7 +11,7 @@ from antpath_lite.planners import plan_msac, plan_wavefront
 from antpath_lite.planners.msac import default_max_steps
 from antpath_lite.scenes import load_scene
 
-from .strategies import grids_with_endpoints, moves_st, reachable
+from .strategies import grids_with_endpoints, moves_st
 
 # A blind corridor (1, 2)-(1, 4) beside the start; the real route goes down and right.
 DEAD_END = Grid.from_ascii("""

@@ -3,7 +3,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from antpath_lite.grid import SQRT2, Grid, Moves
+from antpath_lite.grid import SQRT2, Grid
 from antpath_lite.paths import (InvalidPathError, check_path, light_smoothing, octile_distance,
                                 path_length, path_problem, process_path, remove_cycles, step_counts)
 from antpath_lite.planners import plan_wavefront

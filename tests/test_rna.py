@@ -1,7 +1,4 @@
 import json
-import math
-import statistics
-import time
 
 import numpy as np
 import pytest
@@ -25,8 +22,6 @@ def _world_case(k: int):
     return scene, obs, int(rng.integers(2, 7)), ("msac", "wavefront")[k % 2]
 
 
-WORLD_STATS = {}
-
 
 @pytest.mark.parametrize("chunk", range(10))
 def test_two_hundred_random_dynamic_worlds_never_collide(chunk):
@@ -39,7 +34,6 @@ def test_two_hundred_random_dynamic_worlds_never_collide(chunk):
         if res.reached:
             moves_only = [c for i, c in enumerate(res.trajectory) if i == 0 or c != res.trajectory[i - 1]]
             check_path(scene.grid, moves_only, scene.start, scene.goal, "8")
-        WORLD_STATS[k] = (res.outcome, res.seconds)
 
 
 def test_obstacle_moves_in_whole_cells_and_occupies_two_or_four_between_cells():

@@ -6,7 +6,7 @@ import pytest
 from antpath_lite.grid import Grid, Moves
 from antpath_lite.paths import octile_distance
 from antpath_lite.planners import plan_astar, plan_wavefront
-from antpath_lite.scenes import (SCENES_DIR, DynamicObstacle, Scene, SceneFormatError, format_scene,
+from antpath_lite.scenes import (DynamicObstacle, SceneFormatError, format_scene,
                                  list_scenes, load_scene, parse_scene, random_scene, read_image_grid,
                                  save_scene)
 

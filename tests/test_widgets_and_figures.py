@@ -5,7 +5,7 @@ import pytest
 
 from antpath_lite.figures import (exact_comparison_figure, gallery_figure, inflation_figure,
                                   move_rules_figure)
-from antpath_lite.plotting import draw_field, draw_window, plot_history, plot_scene, save_figure
+from antpath_lite.plotting import draw_field, draw_window, plot_scene, save_figure
 from antpath_lite.scenes import load_scene
 from antpath_lite.widgets import Explorer, int_slider, scene_explorer
 
@@ -41,7 +41,7 @@ def test_figures_draw_and_summaries_carry_numbers(tmp_path):
     for fig, summary in (exact_comparison_figure("open50", "8-no-cut", 0.0), gallery_figure(),
                          move_rules_figure(), inflation_figure()):
         assert fig.axes and summary
-        path = save_figure(fig, tmp_path / "f.png")
+        save_figure(fig, tmp_path / "f.png")
         assert (tmp_path / "f.png").stat().st_size > 5000
         plt.close(fig)
     _, summary = move_rules_figure()

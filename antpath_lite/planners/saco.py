@@ -35,7 +35,7 @@ from typing import Callable
 import numpy as np
 
 from ..grid import Cell, Grid, Moves
-from ..paths import octile_distance, path_length, process_path
+from ..paths import octile_distance, process_path
 from ..pheromone import (check_rho, cumulative_weights, deposit_as, deposit_eas, deposit_rank, evaporate,
                          goal_bias, parse_update_rule)
 from ..results import PlanResult
