@@ -327,12 +327,12 @@ def sacodm_figure(scene: "str | Scene" = "free50", n_ants: int = 3, n_iterations
     fig = plt.figure(figsize=(12, 5.2), layout="constrained")
     a0 = fig.add_subplot(1, 2, 1)
     a1 = fig.add_subplot(1, 2, 2)
-    draw_field(sc.grid, res.field, a0, label="", cmap="magma", log=True)
+    draw_field(sc.grid, res.field, a0, label="pheromone", cmap="magma", log=True)
     draw_path(a0, res.path, colour=PATH_COLOURS[3], linewidth=2.6, label=f"best ({res.length:.2f})")
     draw_endpoints(a0, sc.start, sc.goal)
     a0.legend(loc="lower left", fontsize=9)
     name = "SACO" if beta == 0 and gamma == 0 else "SACOdm"
-    a0.set_title(f"{name} on {sc.name}: final pheromone (log colour) and best path")
+    a0.set_title(f"{name} on {sc.name}: final pheromone and best path")
     opt = sc.optimal_length(moves)
     plot_history(res, a1, optimal=opt, title=f"{n_ants} ants: alpha {alpha:g}, beta {beta:g}, rho {rho:g}, "
                                              f"gamma {gamma} ({gamma_type}), {update}")

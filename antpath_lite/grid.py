@@ -426,3 +426,41 @@ def check_cell(grid: Grid, value: object, what: str = "cell") -> Cell:
     if not grid.is_free(cell):
         raise ValueError(f"{what} {cell} is inside an obstacle; choose a free cell ('.' in the map)")
     return cell
+
+
+def reachable_mask(free: np.ndarray, seed: Cell, moves: "Moves | str" = Moves.EIGHT) -> np.ndarray:
+    """Cells reachable from ``seed`` through ``free`` cells, by a numpy flood fill.
+
+    Without corner cutting a diagonal step needs both orthogonal cells free,
+    so it never reaches a cell that two orthogonal steps could not: the
+    reachable set is the 4-connected one. Only plain 8-connectivity spreads
+    diagonally as well.
+
+    Examples
+    --------
+    >>> free = ~Grid.from_ascii('.#.\\n#..').occupancy
+    >>> int(reachable_mask(free, (0, 0), "8").sum()), int(reachable_mask(free, (0, 0), "8-no-cut").sum())
+    (4, 1)
+    """
+    moves = Moves.parse(moves)
+    free = np.asarray(free, dtype=bool)
+    reach = np.zeros_like(free)
+    if not free[seed]:
+        return reach
+    reach[seed] = True
+    eight = moves is Moves.EIGHT
+    while True:
+        grow = reach.copy()
+        grow[1:, :] |= reach[:-1, :]
+        grow[:-1, :] |= reach[1:, :]
+        grow[:, 1:] |= reach[:, :-1]
+        grow[:, :-1] |= reach[:, 1:]
+        if eight:
+            grow[1:, 1:] |= reach[:-1, :-1]
+            grow[:-1, :-1] |= reach[1:, 1:]
+            grow[1:, :-1] |= reach[:-1, 1:]
+            grow[:-1, 1:] |= reach[1:, :-1]
+        grow &= free
+        if np.array_equal(grow, reach):
+            return reach
+        reach = grow

@@ -102,22 +102,26 @@ def draw_path(ax, path: Sequence[Cell], *, label: str | None = None, colour: str
 
 def draw_field(grid: Grid, field: np.ndarray, ax=None, *, label: str = "", cmap: str = FIELD_CMAP,
                colorbar: bool = True, log: bool = False):
-    """A scalar map over the free cells (cost-to-goal, pheromone, ...); obstacles stay dark."""
-    from matplotlib.colors import LogNorm
+    """A scalar map over the free cells (cost-to-goal, pheromone, ...); obstacles stay dark.
 
+    With ``log`` the colours show ``log10`` of the values on a linear scale
+    (labelled so): the same picture as a logarithmic norm, at a fraction of
+    its drawing cost, which matters for a slider.
+    """
     ax = new_axes(ax)
     h, w = grid.shape
     values = np.array(field, dtype=float)
     mask = grid.occupancy | ~np.isfinite(values)
+    if log:
+        mask |= values <= 0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            values = np.log10(values)
+        label = f"log10 {label}".strip() if label else "log10"
     data = np.ma.array(values, mask=mask)
     import matplotlib
 
     cm = matplotlib.colormaps[cmap].with_extremes(bad=OBSTACLE_COLOUR)
-    norm = None
-    if log and data.count() and data.min() > 0:
-        norm = LogNorm(vmin=data.min(), vmax=data.max())
-    im = ax.imshow(data, cmap=cm, norm=norm, interpolation="nearest",
-                   extent=(-0.5, w - 0.5, h - 0.5, -0.5))
+    im = ax.imshow(data, cmap=cm, interpolation="nearest", extent=(-0.5, w - 0.5, h - 0.5, -0.5))
     if colorbar:
         ax.figure.colorbar(im, ax=ax, shrink=0.8, label=label)
     ax.set_aspect("equal")

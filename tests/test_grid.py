@@ -109,3 +109,21 @@ def test_grid_equality_and_hash():
     b = Grid.from_ascii(".#\n..")
     assert a == b and hash(a) == hash(b)
     assert a != Grid.from_ascii("..\n..")
+
+
+def test_flood_fill_matches_the_breadth_first_oracle():
+    from antpath_lite.grid import reachable_mask
+
+    from .strategies import reachable
+
+    rng = np.random.default_rng(5)
+    for k in range(60):
+        g = Grid(rng.random((7, 9)) < 0.4)
+        cells = list(g.free_cells())
+        if not cells:
+            continue
+        seed = cells[k % len(cells)]
+        for moves in Moves:
+            mask = reachable_mask(~g.occupancy, seed, moves)
+            for cell in cells:
+                assert mask[cell] == reachable(g, seed, cell, moves)

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..grid import SQRT2, Cell, Grid, Moves
+from ..grid import SQRT2, Cell, Grid, Moves, reachable_mask
 from ..paths import path_length
 from ..planners._common import check_number, prepare
 from ..scenes import DynamicObstacle, Scene
@@ -370,11 +370,7 @@ class _Navigator:
 
     def goal_reachable(self, pos: Cell) -> bool:
         """Is the goal reachable if every unseen cell were free? If not, it is unreachable."""
-        from ..planners.wavefront import cost_to_goal
-
-        optimistic = Grid(self.known)
-        field, _ = cost_to_goal(optimistic, self.goal, self.moves, stop_at=pos)
-        return math.isfinite(field[pos])
+        return bool(reachable_mask(~self.known, self.goal, self.moves)[pos])
 
     def _local_grid(self, pos: Cell, extra_blocked: set[Cell]) -> tuple[Grid, Cell]:
         """Window plus the assumed-free ring, in local coordinates; off-grid cells are walls."""
@@ -397,11 +393,8 @@ class _Navigator:
         to the goal") keeps the robot moving inside a trap instead of waiting
         for a cell behind a wall; its oscillation marks then wall it out.
         """
-        from ..planners.wavefront import cost_to_goal
-
         ls = (pos[0] - origin[0], pos[1] - origin[1])
-        reach, _ = cost_to_goal(local, ls, self.moves)
-        reachable = np.isfinite(reach)
+        reachable = reachable_mask(~local.occupancy, ls, self.moves)
         g = self.goal
         lg = (g[0] - origin[0], g[1] - origin[1])
         if local.in_bounds(lg) and reachable[lg]:
