@@ -323,14 +323,6 @@ class Grid:
                     out[r0:r1, c0:c1] |= occ[r0 + dr:r1 + dr, c0 + dc:c1 + dc]
         return Grid(out)
 
-    def with_obstacles(self, cells: Iterable[Cell], value: bool = True) -> "Grid":
-        """A copy with ``cells`` set to obstacle (or to free with ``value=False``)."""
-        occ = self._occ.copy()
-        for r, c in cells:
-            if 0 <= r < self.height and 0 <= c < self.width:
-                occ[r, c] = value
-        return Grid(occ)
-
     # -- text --------------------------------------------------------------
     @classmethod
     def from_ascii(cls, text: str, obstacle: str = "#", free: str = ".") -> "Grid":

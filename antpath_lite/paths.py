@@ -33,11 +33,6 @@ def octile_distance(a: Cell, b: Cell) -> float:
     return (hi - lo) + SQRT2 * lo
 
 
-def manhattan_distance(a: Cell, b: Cell) -> int:
-    """Shortest 4-connected length between two cells on an empty grid."""
-    return abs(a[0] - b[0]) + abs(a[1] - b[1])
-
-
 def step_counts(path: Sequence[Cell]) -> tuple[int, int]:
     """``(straight, diagonal)`` step counts of a path."""
     straight = diagonal = 0
@@ -126,18 +121,22 @@ def remove_cycles(path: Iterable[Cell]) -> list[Cell]:
     >>> remove_cycles([(0, 0), (0, 1), (1, 1), (0, 1), (0, 2)])
     [(0, 0), (0, 1), (0, 2)]
     """
-    out: list[Cell] = []
-    where: dict[Cell, int] = {}
-    for cell in path:
-        cell = (int(cell[0]), int(cell[1]))
-        j = where.get(cell)
+    return cut_loops((int(r), int(c)) for r, c in path)
+
+
+def cut_loops(items: Iterable) -> list:
+    """Cycle removal on any hashable items (cells, or flat indices in a hot loop)."""
+    out: list = []
+    where: dict = {}
+    for item in items:
+        j = where.get(item)
         if j is not None:
             for dropped in out[j + 1:]:
                 del where[dropped]
             del out[j + 1:]
         else:
-            where[cell] = len(out)
-            out.append(cell)
+            where[item] = len(out)
+            out.append(item)
     return out
 
 

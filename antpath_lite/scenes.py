@@ -36,7 +36,7 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from .grid import Cell, Grid, Moves, as_cell, check_cell
+from .grid import Cell, Grid, Moves, as_cell, check_cell, reachable_mask
 
 #: Where the built-in scene files live (``ANTPATH_LITE_SCENES`` overrides it).
 SCENES_DIR = Path(os.environ.get("ANTPATH_LITE_SCENES",
@@ -538,8 +538,6 @@ def random_scene(size: "int | tuple[int, int]" = 30, density: float = 0.25, seed
     start = as_cell(start, "start") if start is not None else (0, 0)
     goal = as_cell(goal, "goal") if goal is not None else (h - 1, w - 1)
     rng = np.random.default_rng(seed)
-    from .planners.wavefront import plan_wavefront
-
     for _ in range(max(1, int(max_tries))):
         occ = rng.random((h, w)) < density
         for cell in (start, goal):
@@ -547,7 +545,7 @@ def random_scene(size: "int | tuple[int, int]" = 30, density: float = 0.25, seed
                 raise ValueError(f"cell {cell} is off the {h}x{w} grid")
             occ[cell] = False
         grid = Grid(occ)
-        if not ensure_path or plan_wavefront(grid, start, goal, moves=moves, full_field=False).found:
+        if not ensure_path or reachable_mask(~occ, start, moves)[goal]:
             break
     else:
         raise ValueError(

@@ -35,7 +35,7 @@ from typing import Callable
 import numpy as np
 
 from ..grid import Cell, Grid, Moves
-from ..paths import octile_distance, process_path
+from ..paths import cut_loops, light_smoothing, octile_distance, path_length
 from ..pheromone import (check_rho, cumulative_weights, deposit_as, deposit_eas, deposit_rank, evaporate,
                          goal_bias, parse_update_rule)
 from ..results import PlanResult
@@ -325,12 +325,14 @@ def plan_sacodm(grid: Grid, start: Cell, goal: Cell, *, n_ants: int = 3, n_itera
             if record and it == 0:
                 first_raw.append(tuple(grid.cell(i) for i in raw))
             if processing:
-                cells = process_path([grid.cell(i) for i in raw], grid, moves)
-                flat = [grid.index(c) for c in cells]
+                # cut the loops on flat indices first: a raw walk can be tens of thousands of
+                # cells, and only the short loop-free remainder needs to become cells
+                cells = light_smoothing([grid.cell(i) for i in cut_loops(raw)], grid, moves)
+                walks.append([grid.index(c) for c in cells])
+                lengths.append(path_length(cells))
             else:
-                flat = raw
-            walks.append(flat)
-            lengths.append(_flat_length(grid, flat))
+                walks.append(raw)
+                lengths.append(_flat_length(grid, raw))
         found = [k for k in range(n_ants) if math.isfinite(lengths[k])]
         for k in found:
             if lengths[k] < best_len:

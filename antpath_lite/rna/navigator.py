@@ -255,7 +255,6 @@ def navigate_rna(scene_or_grid, start: Cell | None = None, goal: Cell | None = N
     waits_in_row = 0
     outcome = "step_cap"
     prev: Cell | None = None
-    nav.sense(pos, world)
     for _ in range(cap):
         if pos == goal:
             outcome = "reached"
