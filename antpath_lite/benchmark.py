@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from .grid import Moves
+from .grid import Grid, Moves
 from .paths import path_length
 from .planners import plan_astar, plan_msac, plan_sacodm, plan_wavefront
 from .scenes import load_scene, read_movingai_map, read_movingai_scen
@@ -46,8 +46,13 @@ def _median_time(fn: Callable[[], object], repeats: int) -> float:
     return statistics.median(times)
 
 
-def _pathfinding_astar(grid, start, goal):
-    """The pathfinding package's A*; returns (length, seconds) or None if it is not installed."""
+def _pathfinding_searcher(grid, start, goal):
+    """pathfinding's A* on ``grid``: (build, search) callables, or None if it is not installed.
+
+    ``build()`` makes its node grid (what one query on a new map costs);
+    ``search(pf)`` resets a built grid with ``cleanup()`` and runs A*, the
+    way pathfinding's documentation reuses a grid, and returns the length.
+    """
     try:
         from pathfinding.core.diagonal_movement import DiagonalMovement
         from pathfinding.core.grid import Grid as PFGrid
@@ -55,13 +60,18 @@ def _pathfinding_astar(grid, start, goal):
     except ImportError:
         return None
     matrix = (~grid.occupancy).astype(int).tolist()      # pathfinding: 1 walkable, 0 blocked; x = column
-    t0 = time.perf_counter()
-    pf = PFGrid(matrix=matrix)
-    finder = AStarFinder(diagonal_movement=DiagonalMovement.only_when_no_obstacle)
-    nodes, _ = finder.find_path(pf.node(start[1], start[0]), pf.node(goal[1], goal[0]), pf)
-    seconds = time.perf_counter() - t0
-    path = [(n.y, n.x) for n in nodes]
-    return (path_length(path) if path else math.inf), seconds
+
+    def build():
+        return PFGrid(matrix=matrix)
+
+    def search(pf):
+        pf.cleanup()
+        finder = AStarFinder(diagonal_movement=DiagonalMovement.only_when_no_obstacle)
+        nodes, _ = finder.find_path(pf.node(start[1], start[0]), pf.node(goal[1], goal[0]), pf)
+        path = [(n.y, n.x) for n in nodes]
+        return path_length(path) if path else math.inf
+
+    return build, search
 
 
 def exact_cases(max_scenarios: int = 5):
@@ -79,31 +89,63 @@ def exact_cases(max_scenarios: int = 5):
 
 
 def exact_table(repeats: int = 3, max_scenarios: int = 5) -> str:
-    """Our wavefront and A* against pathfinding's A*, same scenes, no corner cutting."""
-    lines = ["| scene | our A* ms | our wavefront ms | pathfinding A* ms | pathfinding / our A* | lengths identical |",
-             "|---|---|---|---|---|---|"]
-    ratios = []
+    """Our A* and wavefront against pathfinding's A*, same scenes, no corner cutting.
+
+    Two honest comparisons, each symmetric:
+
+    * **one query on a new map**: both sides build their grid structure
+      (our neighbour table on a fresh :class:`Grid`, pathfinding's node
+      grid) and search once;
+    * **many queries on one map**: both reuse the structure; pathfinding's
+      per-search ``cleanup()`` is counted, our table is cached on the grid.
+
+    Our A* runs with the compiled engine (numba); the pure-Python reference
+    engine is timed too, on the second comparison. The compile itself
+    happens once per machine (numba caches it) and is not in the table.
+    """
+    lines = ["| scene | cells | length (all identical) | new map: ours ms | new map: pathfinding ms | new map: ratio | "
+             "reused map: our A* ms | reused map: our wavefront ms | reused map: pathfinding ms | reused map: ratio | "
+             "our Python engine ms | pathfinding / Python engine |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    cold_ratios, warm_ratios, python_ratios = [], [], []
+    plan_astar(Grid.from_ascii(".."), (0, 0), (0, 1), engine="auto")          # load the compiled kernel
     for label, grid, start, goal in exact_cases(max_scenarios):
-        grid.neighbour_table(Moves.EIGHT_NO_CUT)          # built once per grid, outside the timing
-        ours = plan_astar(grid, start, goal, moves="8-no-cut")
-        t_astar = _median_time(lambda: plan_astar(grid, start, goal, moves="8-no-cut"), repeats)
-        t_wave = _median_time(lambda: plan_wavefront(grid, start, goal, moves="8-no-cut", full_field=False), repeats)
+        occupancy = grid.occupancy
+        ours = plan_astar(grid, start, goal, moves="8-no-cut")              # also builds the cached table
         wf_len = plan_wavefront(grid, start, goal, moves="8-no-cut").length
-        pf = _pathfinding_astar(grid, start, goal)
+        py_len = plan_astar(grid, start, goal, moves="8-no-cut", engine="python").length
+        t_cold = _median_time(lambda: plan_astar(Grid(occupancy), start, goal, moves="8-no-cut"), repeats)
+        t_astar = _median_time(lambda: plan_astar(grid, start, goal, moves="8-no-cut"), max(repeats, 5))
+        t_wave = _median_time(lambda: plan_wavefront(grid, start, goal, moves="8-no-cut", full_field=False),
+                              max(repeats, 5))
+        t_py = _median_time(lambda: plan_astar(grid, start, goal, moves="8-no-cut", engine="python"), repeats)
+        pf = _pathfinding_searcher(grid, start, goal)
+        head = f"| {label} | {grid.n_cells} | {ours.length:.4f}"
         if pf is None:
-            lines.append(f"| {label} | {t_astar * 1e3:.2f} | {t_wave * 1e3:.2f} | not installed | - | - |")
+            lines.append(f"{head} | {t_cold * 1e3:.2f} | not installed | - | {t_astar * 1e3:.3f} | "
+                         f"{t_wave * 1e3:.3f} | not installed | - | {t_py * 1e3:.2f} | - |")
             continue
-        pf_len, _ = pf
-        t_pf = statistics.median([_pathfinding_astar(grid, start, goal)[1] for _ in range(repeats)])
-        same = math.isclose(pf_len, ours.length, abs_tol=1e-9) and math.isclose(wf_len, ours.length, abs_tol=1e-9)
-        ratios.append(t_pf / t_astar)
-        lines.append(f"| {label} | {t_astar * 1e3:.2f} | {t_wave * 1e3:.2f} | {t_pf * 1e3:.2f} | "
-                     f"{t_pf / t_astar:.1f}x | {'yes' if same else 'NO'} ({ours.length:.4f}) |")
-    if ratios:
-        lines.append(f"\nOur A* is {min(ratios):.1f}x to {max(ratios):.1f}x faster than pathfinding's A* "
-                     f"(median {statistics.median(ratios):.1f}x), at identical lengths. pathfinding's time includes "
-                     "building its node grid, which it needs afresh (or cleaned) for every search; ours builds its "
-                     "neighbour table once per grid and reuses it.")
+        build, search = pf
+        built = build()
+        pf_len = search(built)
+        t_pf_cold = _median_time(lambda: search(build()), repeats)
+        t_pf_warm = _median_time(lambda: search(built), repeats)
+        same = all(math.isclose(x, ours.length, abs_tol=1e-9) for x in (pf_len, wf_len, py_len))
+        cold_ratios.append(t_pf_cold / t_cold)
+        warm_ratios.append(t_pf_warm / t_astar)
+        python_ratios.append(t_pf_warm / t_py)
+        lines.append(f"| {label} | {grid.n_cells} | {'yes' if same else 'NO'} ({ours.length:.4f}) | "
+                     f"{t_cold * 1e3:.3f} | {t_pf_cold * 1e3:.2f} | {cold_ratios[-1]:.0f}x | "
+                     f"{t_astar * 1e3:.3f} | {t_wave * 1e3:.3f} | {t_pf_warm * 1e3:.2f} | {warm_ratios[-1]:.0f}x | "
+                     f"{t_py * 1e3:.2f} | {python_ratios[-1]:.1f}x |")
+    if cold_ratios:
+        lines.append(
+            f"\nAt identical lengths, our compiled A* is {min(cold_ratios):.0f}x to {max(cold_ratios):.0f}x faster "
+            f"than pathfinding's A* for one query on a new map (median {statistics.median(cold_ratios):.0f}x) and "
+            f"{min(warm_ratios):.0f}x to {max(warm_ratios):.0f}x faster when both reuse the map (median "
+            f"{statistics.median(warm_ratios):.0f}x). Our pure-Python reference engine, the same algorithm without "
+            f"numba, is {min(python_ratios):.1f}x to {max(python_ratios):.1f}x faster than pathfinding (both pure "
+            "Python, map reused).")
     return "\n".join(lines)
 
 
@@ -162,28 +204,29 @@ def _explorers():
 
 
 def slider_latency(repeats: int = 3) -> list[tuple[str, str, float]]:
-    """Seconds from a control's new value to the figure rendered as PNG, per explorer (median)."""
+    """Seconds from a control's new value to the figure on screen, per explorer (median).
+
+    The control's ``value`` is set as a slider release would set it; the
+    explorer then runs its planner, draws, renders the PNG it sends to the
+    browser and displays it. Its own clock (``Explorer.seconds``) covers all
+    of that; the first drawing (made when the explorer is built) is not counted.
+    """
+    import contextlib
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    import contextlib
-
     rows = []
     for label, make, control, value in _explorers():
-        with contextlib.redirect_stdout(io.StringIO()):   # an explorer prints its summary
+        with contextlib.redirect_stdout(io.StringIO()):   # outside a notebook an explorer prints
             ex = make()
-        default = ex.controls[control].value
-        times = []
-        for k in range(repeats):
-            values = ex.values()
-            values[control] = value if k % 2 == 0 else default
-            t0 = time.perf_counter()
-            fig, _ = ex.draw(**values)
-            fig.savefig(io.BytesIO(), format="png")     # what the inline backend sends to the browser
-            times.append(time.perf_counter() - t0)
-            plt.close(fig)
+            default = ex.controls[control].value
+            times = []
+            for k in range(repeats):
+                ex.controls[control].value = value if k % 2 == 0 else default
+                times.append(ex.seconds)
         rows.append((label, control, statistics.median(times)))
         plt.close("all")
     return rows

@@ -15,6 +15,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Iterable, Iterator, Sequence
 
 import numpy as np
@@ -112,17 +113,27 @@ class NeighbourTable:
     offsets : tuple of (int, int)
         The offsets, in column order of ``index``.
     adjacency : list of list of (int, float)
-        The same information as Python lists, for the heap-based planners
-        where list access beats numpy indexing.
+        The same information as Python lists, for the pure-Python loops
+        where list access beats numpy indexing. Built on first use: the
+        compiled exact planners read only ``index`` and ``cost``, so a single
+        query on a new grid does not pay for it.
     neighbours : list of list of int
-        Only the neighbour indices, for the scout ants' inner loop.
+        Only the neighbour indices, for the scout ants' inner loop (also
+        built on first use).
     """
 
     index: np.ndarray
     cost: np.ndarray
     offsets: tuple[Cell, ...]
-    adjacency: list
-    neighbours: list
+
+    @cached_property
+    def adjacency(self) -> list:
+        cost_list = self.cost.tolist()
+        return [[(j, cost_list[k]) for k, j in enumerate(row) if j >= 0] for row in self.index.tolist()]
+
+    @cached_property
+    def neighbours(self) -> list:
+        return [[j for j, _ in row] for row in self.adjacency]
 
 
 class Grid:
@@ -211,6 +222,11 @@ class Grid:
         r, c = divmod(int(index), self.width)
         return (r, c)
 
+    def cells_of(self, indices) -> tuple[Cell, ...]:
+        """Cells of a sequence (or numpy array) of flat indices, as plain-int tuples."""
+        rows, cols = np.divmod(np.asarray(indices, dtype=np.int64), self.width)
+        return tuple(zip(rows.tolist(), cols.tolist()))
+
     def free_cells(self) -> Iterator[Cell]:
         """Every free cell in row-major order."""
         for r, c in zip(*np.nonzero(~self._occ)):
@@ -273,14 +289,7 @@ class Grid:
             costs[j] = SQRT2 if dr and dc else 1.0
         index.setflags(write=False)
         costs.setflags(write=False)
-        cost_list = costs.tolist()
-        adjacency = [
-            [(j, cost_list[k]) for k, j in enumerate(row) if j >= 0]
-            for row in index.tolist()
-        ]
-        neighbours = [[j for j, _ in row] for row in adjacency]
-        return NeighbourTable(index=index, cost=costs, offsets=offsets, adjacency=adjacency,
-                              neighbours=neighbours)
+        return NeighbourTable(index=index, cost=costs, offsets=offsets)
 
     # -- derived grids -----------------------------------------------------
     def inflate(self, radius: float) -> "Grid":

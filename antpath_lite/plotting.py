@@ -272,6 +272,17 @@ def plot_history(results, ax=None, *, optimal: float | None = None, title: str =
     return ax
 
 
+def figure_png(fig, dpi: float | None = None) -> bytes:
+    """The figure as PNG bytes, as Jupyter's inline backend makes them: the
+    figure's own dpi unless given, cropped to what is drawn ("tight"), so a
+    legend placed outside the axes is kept. What an explorer sends to the browser."""
+    import io
+
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi or fig.dpi, facecolor=fig.get_facecolor(), bbox_inches="tight")
+    return buffer.getvalue()
+
+
 def save_figure(fig_or_ax, path, dpi: int = 120) -> str:
     """Save the figure of ``fig_or_ax`` as PNG (or any suffix matplotlib knows)."""
     fig = getattr(fig_or_ax, "figure", fig_or_ax)

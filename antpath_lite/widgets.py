@@ -13,9 +13,10 @@ import time
 from typing import Any, Callable, Mapping
 
 import ipywidgets as widgets
-from IPython.display import display
+from IPython.display import Image, display
 
 from .grid import Moves
+from .plotting import figure_png
 from .scenes import list_scenes
 
 DrawFunction = Callable[..., "tuple[Any, str]"]
@@ -42,6 +43,16 @@ class Explorer:
         Time of the last redraw (the benchmark's slider latency).
     redraws : int
         How many times the figure was drawn.
+
+    Notes
+    -----
+    The explorer renders the PNG itself (:func:`~antpath_lite.plotting.figure_png`)
+    and shows it as an image, so what the benchmark times is exactly what
+    the browser receives. Matplotlib's constrained layout costs about a
+    third of a redraw, and a slider move does not change the figure's
+    structure, so the axes boxes of the first drawing are kept and reused
+    while the figure has the same size and the same axes (a scene with
+    another shape, or another panel count, is laid out afresh).
     """
 
     def __init__(self, draw: DrawFunction, controls: Mapping[str, widgets.Widget], columns: int = 3):
@@ -52,6 +63,7 @@ class Explorer:
         self.seconds = 0.0
         self.redraws = 0
         self.error: str | None = None
+        self._layout: tuple | None = None
         items = list(self.controls.values())
         rows = [widgets.HBox(items[i:i + columns]) for i in range(0, len(items), columns)]
         self.widget = widgets.VBox(rows + [self.output])
@@ -79,15 +91,36 @@ class Explorer:
                 fig, summary = None, f"cannot run with these settings: {exc}"
                 self.error = str(exc)
             if fig is not None:
-                display(fig)
+                display(Image(data=self._render(fig), format="png"))
                 plt.close(fig)
             print(summary)
         self.summary = summary
         self.redraws += 1
         self.seconds = time.perf_counter() - t0
 
+    def _render(self, fig) -> bytes:
+        """PNG bytes of ``fig``, reusing the last layout when the structure is unchanged."""
+        structure = (tuple(fig.get_size_inches()), tuple(_axes_shape(ax) for ax in fig.axes))
+        if self._layout is not None and self._layout[0] == structure and fig.get_layout_engine() is not None:
+            fig.set_layout_engine("none")
+            for ax, box in zip(fig.axes, self._layout[1]):
+                ax.set_position(box)
+            return figure_png(fig)
+        png = figure_png(fig)                       # laid out by its own engine
+        self._layout = (structure, [ax.get_position(original=True) for ax in fig.axes])
+        return png
+
     def _ipython_display_(self) -> None:
         display(self.widget)
+
+
+def _axes_shape(ax) -> tuple:
+    """What decides an axes' box: its kind, the grid's shape when the aspect
+    is fixed, else the widest y tick (digits of the y limits)."""
+    if ax.get_aspect() != "auto":
+        return (type(ax).__name__, round(ax.get_data_ratio(), 6))
+    lo, hi = ax.get_ylim()
+    return (type(ax).__name__, ax.get_yscale(), len(f"{lo:.0f}"), len(f"{hi:.0f}"))
 
 
 # -- control factories (consistent look across notebooks) ---------------------------

@@ -98,3 +98,35 @@ def test_bad_endpoints_raise_clear_errors(name):
         planner(g, (0, 0), (1, 1), moves="hex")
     with pytest.raises(TypeError, match="must be an antpath_lite Grid"):
         planner(np.zeros((2, 2)), (0, 0), (1, 1))
+
+
+@given(grids_with_endpoints(max_side=16, max_density=0.5), moves_st)
+def test_compiled_and_python_engines_give_identical_results(case, moves):
+    # Same heap key (f, -g, cell) in both engines, so the same pops, the same
+    # fields and the same paths, not merely the same lengths.
+    grid, start, goal = case
+    for planner, extra in ((plan_astar, {}), (plan_wavefront, {}), (plan_wavefront, {"full_field": False})):
+        fast = planner(grid, start, goal, moves=moves, engine="numba", **extra)
+        ref = planner(grid, start, goal, moves=moves, engine="python", **extra)
+        assert fast.path == ref.path
+        assert fast.expanded == ref.expanded
+        np.testing.assert_array_equal(fast.field, ref.field)
+        assert fast.params["engine"] == "numba" and ref.params["engine"] == "python"
+        if fast.path is not None:
+            assert all(type(v) is int for cell in fast.path for v in cell)
+
+
+@given(grids_with_endpoints(max_side=8), moves_st)
+def test_python_engine_matches_independent_relaxation(case, moves):
+    grid, start, goal = case
+    expected = bellman_ford_length(grid, start, goal, moves)
+    for planner in (plan_astar, plan_wavefront):
+        got = planner(grid, start, goal, moves=moves, engine="python").length
+        assert got == pytest.approx(expected, abs=1e-9) or (math.isinf(got) and math.isinf(expected))
+
+
+@pytest.mark.parametrize("name", EXACT_PLANNERS)
+def test_unknown_engine_is_a_clear_error(name):
+    g = Grid.from_ascii("...")
+    with pytest.raises(ValueError, match="engine must be one of 'auto', 'numba', 'python', got 'c'"):
+        get_planner(name)(g, (0, 0), (0, 2), engine="c")

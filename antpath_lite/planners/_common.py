@@ -50,3 +50,24 @@ def check_number(name: str, value: Any, *, low: float | None = None, high: float
         closing = "]" if high is not None else ")"
         raise ValueError(f"{name} must be in {bracket}{lo}, {hi}{closing}, got {value!r}")
     return int(value) if integer else float(value)
+
+
+ENGINES = ("auto", "numba", "python")
+
+
+def resolve_engine(engine: str) -> str:
+    """Which implementation an exact planner runs: ``"numba"`` or ``"python"``.
+
+    ``"auto"`` (the default) takes the compiled kernel of
+    :mod:`.search_kernel` when numba is importable and the readable
+    pure-Python loop otherwise; both give identical results.
+    """
+    from . import search_kernel
+
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(map(repr, ENGINES))}, got {engine!r}")
+    if engine == "numba" and not search_kernel.available:
+        raise ValueError("engine='numba' needs the numba package: pip install numba (or use engine='python')")
+    if engine == "auto":
+        return "numba" if search_kernel.available else "python"
+    return engine

@@ -16,11 +16,12 @@ import numpy as np
 from ..grid import SQRT2, Cell, Grid, Moves
 from ..paths import path_length
 from ..results import PlanResult
-from ._common import prepare
+from ._common import prepare, resolve_engine
+from .search_kernel import best_first, distance_heuristic, trace_parents
 
 
 def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Moves.EIGHT,
-               seed: int | None = None, callback=None) -> PlanResult:
+               engine: str = "auto", seed: int | None = None, callback=None) -> PlanResult:
     """Exact shortest path by A* search.
 
     Parameters
@@ -29,6 +30,11 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
     start, goal : (row, col)
     moves : Moves or str
         ``"4"``, ``"8"`` (default) or ``"8-no-cut"``.
+    engine : {"auto", "numba", "python"}
+        ``"python"`` runs the readable loop below; ``"numba"`` the compiled
+        kernel :func:`~antpath_lite.planners.search_kernel.best_first`, the
+        same algorithm with the same tie order, hence the same path;
+        ``"auto"`` (default) takes numba when it is installed.
     seed, callback
         Accepted for the common planner signature; A* is deterministic.
 
@@ -46,18 +52,56 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
     3.828
     """
     grid, start, goal, moves = prepare(grid, start, goal, moves)
+    engine = resolve_engine(engine)
     t0 = time.perf_counter()
-    adjacency = grid.neighbour_table(moves).adjacency
-    # The heuristic of every cell at once (numpy), so the inner loop only indexes a list.
+    s, g = grid.index(start), grid.index(goal)
+    table = grid.neighbour_table(moves)
+    if engine == "numba":
+        h = distance_heuristic(grid.n_cells, grid.width, g, moves is Moves.FOUR)
+        gval, parent, expanded = best_first(table.index, table.cost, h, s, g)
+        found = bool(np.isfinite(gval[g]))
+        cells = trace_parents(parent, s, g) if found else None
+    else:
+        gval, parent, expanded = _astar_python(table.adjacency, octile_heuristic(grid, goal, moves).tolist(), s, g)
+        found = math.isfinite(gval[g])
+        cells = _trace_python(parent, s, g) if found else None
+    path = grid.cells_of(cells) if found else None
+    seconds = time.perf_counter() - t0
+    length = path_length(path)
+    field = np.array(gval, dtype=float).reshape(grid.shape)
+    field[field == math.inf] = np.nan
+    message = (f"shortest path of length {length:.2f} after {expanded} expansions" if path is not None
+               else f"no path: the goal {goal} cannot be reached from the start {start} under the {moves.label} rule")
+    return PlanResult(
+        planner="astar", path=path, length=length, params={"moves": moves, "engine": engine},
+        field=field, field_name="cost from start (g)", iterations=1,
+        expanded=expanded, seconds=seconds, message=message,
+    )
+
+
+def octile_heuristic(grid: Grid, goal: Cell, moves: Moves) -> np.ndarray:
+    """The exact empty-grid distance from every cell to ``goal``, as one flat array.
+
+    Octile ``max + (sqrt2 - 1) min`` for the 8-connected rules, Manhattan for
+    4-connected; computed with numpy so the search loop only indexes.
+    """
     rows, cols = np.divmod(np.arange(grid.n_cells), grid.width)
     dr, dc = np.abs(rows - goal[0]), np.abs(cols - goal[1])
     if moves is Moves.FOUR:
-        h = (dr + dc).astype(float).tolist()
-    else:
-        h = (dr + dc + (SQRT2 - 2.0) * np.minimum(dr, dc)).tolist()
+        return (dr + dc).astype(float)
+    return dr + dc + (SQRT2 - 2.0) * np.minimum(dr, dc)
 
-    n = grid.n_cells
-    s, g = grid.index(start), grid.index(goal)
+
+def _trace_python(parent: list, s: int, g: int) -> list:
+    cells = [g]
+    while cells[-1] != s:
+        cells.append(parent[cells[-1]])
+    return cells[::-1]
+
+
+def _astar_python(adjacency: list, h: list, s: int, g: int) -> tuple[list, list, int]:
+    """The reference A* loop: heapq keyed ``(f, -g, cell)``, so ties go to the larger g."""
+    n = len(adjacency)
     gval = [math.inf] * n
     parent = [-1] * n
     closed = bytearray(n)
@@ -80,20 +124,4 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
                 gval[j] = ng
                 parent[j] = i
                 push(heap, (ng + h[j], -ng, j))
-    path = None
-    if closed[g]:
-        cells = [g]
-        while cells[-1] != s:
-            cells.append(parent[cells[-1]])
-        path = tuple(grid.cell(k) for k in reversed(cells))
-    seconds = time.perf_counter() - t0
-    length = path_length(path)
-    field = np.array(gval).reshape(grid.shape)
-    field[~np.isfinite(field)] = np.nan
-    message = (f"shortest path of length {length:.2f} after {expanded} expansions" if path is not None
-               else f"no path: the goal {goal} cannot be reached from the start {start} under the {moves.label} rule")
-    return PlanResult(
-        planner="astar", path=path, length=length, params={"moves": moves},
-        field=field, field_name="cost from start (g)", iterations=1,
-        expanded=expanded, seconds=seconds, message=message,
-    )
+    return gval, parent, expanded

@@ -15,11 +15,12 @@ import numpy as np
 
 from ..grid import Cell, Grid, Moves
 from ..results import PlanResult
-from ._common import prepare
+from ._common import prepare, resolve_engine
+from .search_kernel import best_first, descend_field
 
 
 def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
-                 stop_at: Cell | None = None) -> tuple[np.ndarray, int]:
+                 stop_at: Cell | None = None, engine: str = "auto") -> tuple[np.ndarray, int]:
     """Exact cost from every cell to ``goal`` (``inf`` where unreachable).
 
     All three move rules are symmetric (a diagonal needs the same two
@@ -31,6 +32,9 @@ def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
     stop_at : cell, optional
         Stop as soon as this cell's cost is final (the rest of the field is
         then only an upper bound); used when only one path is wanted.
+    engine : {"auto", "numba", "python"}
+        The compiled kernel (:func:`.search_kernel.best_first` with ``h = 0``)
+        or the readable loop below; identical fields.
 
     Returns
     -------
@@ -39,11 +43,16 @@ def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
         How many cells were settled (the work done).
     """
     moves = Moves.parse(moves)
-    adjacency = grid.neighbour_table(moves).adjacency
-    n = grid.n_cells
-    dist = [math.inf] * n
     g = grid.index(goal)
     target = grid.index(stop_at) if stop_at is not None else -1
+    table = grid.neighbour_table(moves)
+    if resolve_engine(engine) == "numba":
+        dist, _, settled = best_first(table.index, table.cost, np.zeros(grid.n_cells), g, target)
+        # (Dijkstra is A* with h = 0; the parents are not needed: descend reads the field.)
+        return dist.reshape(grid.shape), settled
+    adjacency = table.adjacency
+    n = grid.n_cells
+    dist = [math.inf] * n
     dist[g] = 0.0
     heap = [(0.0, g)]
     done = bytearray(n)
@@ -65,24 +74,28 @@ def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
     return np.array(dist).reshape(grid.shape), settled
 
 
-def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = Moves.EIGHT) -> tuple[Cell, ...] | None:
+def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = Moves.EIGHT,
+            engine: str = "auto") -> tuple[Cell, ...] | None:
     """Follow a cost-to-goal field downhill from ``start`` to the goal (cost 0).
 
     At each cell the next one is the neighbour minimising step cost plus its
     field value; ties go to the first in compass order, so the result is
-    deterministic.
+    deterministic. ``engine`` as in :func:`cost_to_goal`; both give the same cells.
     """
     moves = Moves.parse(moves)
     table = grid.neighbour_table(moves)
     flat = field.ravel()
     i = grid.index(start)
+    if resolve_engine(engine) == "numba":
+        cells = descend_field(table.index, table.cost, np.ascontiguousarray(flat, dtype=float), i)
+        return grid.cells_of(cells) if len(cells) else None
     if not math.isfinite(flat[i]):
         return None
     out = [i]
     # A shortest path has at most n_cells cells: the cap only guards bugs.
     for _ in range(grid.n_cells):
         if flat[i] == 0.0:
-            return tuple(grid.cell(k) for k in out)
+            return grid.cells_of(out)
         best, best_val = -1, math.inf
         for j, c in table.adjacency[i]:
             v = c + flat[j]
@@ -96,7 +109,8 @@ def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = M
 
 
 def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Moves.EIGHT,
-                   full_field: bool = True, seed: int | None = None, callback=None) -> PlanResult:
+                   full_field: bool = True, engine: str = "auto", seed: int | None = None,
+                   callback=None) -> PlanResult:
     """Exact shortest path by a wave from the goal (Dijkstra, costs 1 and sqrt(2)).
 
     Parameters
@@ -110,6 +124,9 @@ def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" 
         Spread the wave over the whole grid (default), so ``result.field``
         is the complete cost-to-goal map for plots. ``False`` stops once the
         start is reached, which is faster for one query.
+    engine : {"auto", "numba", "python"}
+        Compiled kernel or readable loop (see :func:`cost_to_goal`); the
+        same field and the same path either way.
     seed, callback
         Accepted for the common planner signature; the wavefront is
         deterministic and has no iterations to report.
@@ -128,9 +145,10 @@ def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" 
     (True, 3.828)
     """
     grid, start, goal, moves = prepare(grid, start, goal, moves)
+    engine = resolve_engine(engine)
     t0 = time.perf_counter()
-    field, settled = cost_to_goal(grid, goal, moves, stop_at=None if full_field else start)
-    path = descend(grid, field, start, moves)
+    field, settled = cost_to_goal(grid, goal, moves, stop_at=None if full_field else start, engine=engine)
+    path = descend(grid, field, start, moves, engine=engine)
     seconds = time.perf_counter() - t0
     length = float(field[start]) if path is not None else math.inf
     if path is not None:
@@ -140,7 +158,7 @@ def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" 
                else f"no path: the goal {goal} cannot be reached from the start {start} under the {moves.label} rule")
     return PlanResult(
         planner="wavefront", path=path, length=length,
-        params={"moves": moves, "full_field": full_field},
+        params={"moves": moves, "full_field": full_field, "engine": engine},
         field=field, field_name="cost to goal", iterations=1, expanded=settled,
         seconds=seconds, message=message,
     )

@@ -1,0 +1,197 @@
+"""Compiled best-first search over a neighbour table: the engine behind the exact planners.
+
+One function serves both exact planners: with a heuristic it is A* (Hart,
+Nilsson and Raphael 1968), with ``h = 0`` it is Dijkstra's algorithm, which
+is the thesis' wavefront (section 6, WF-RNA). It is the same algorithm as the
+readable pure-Python loops in :mod:`.astar` and :mod:`.wavefront` (the
+``engine="python"`` reference), written over flat numpy arrays so that numba
+can compile it to machine code.
+
+The heap orders entries by the key ``(f, -g, index)``, exactly as the Python
+loops order their ``heapq`` tuples. Every key is distinct (a cell is pushed
+again only with a strictly smaller g), so both engines pop the cells in the
+same order and return the same fields and the same paths, bit for bit; a
+property test checks this on random grids.
+
+numba caches the machine code next to this file, so only the first search on
+a new machine pays the compile (a few seconds).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+try:                                          # numba is a listed dependency; without it the
+    from numba import njit                    # Python engine still works (see ``available``)
+    available = True
+except ImportError:                           # pragma: no cover - exercised only without numba
+    available = False
+
+    def njit(*args, **kwargs):
+        return (lambda f: f) if not args or not callable(args[0]) else args[0]
+
+
+@njit(cache=True, nogil=True)
+def _key_less(f1, ng1, i1, f2, ng2, i2):
+    """Lexicographic ``(f, -g, index)`` comparison, the order of Python tuples."""
+    if f1 != f2:
+        return f1 < f2
+    if ng1 != ng2:
+        return ng1 < ng2
+    return i1 < i2
+
+
+@njit(cache=True, nogil=True)
+def best_first(index, cost, h, source, target):
+    """Best-first search from ``source`` with costs ``cost`` and heuristic ``h``.
+
+    Parameters
+    ----------
+    index : int64 array, shape (n, k)
+        Neighbour table (``-1`` for an illegal move), as in ``Grid.neighbour_table``.
+    cost : float64 array, shape (k,)
+        Step cost of each column (1 or sqrt(2)).
+    h : float64 array, shape (n,)
+        A consistent heuristic (``0`` everywhere for Dijkstra).
+    source, target : int
+        Flat indices; ``target = -1`` settles every reachable cell.
+
+    Returns
+    -------
+    g : float64 array, shape (n,)
+        Cost from ``source`` (``inf`` where never reached). Settled cells are
+        exact; reached but unsettled cells hold an upper bound.
+    parent : int64 array, shape (n,)
+        The predecessor that gave each cell its g (``-1`` for none).
+    settled : int
+        Number of cells taken off the heap for good (expansions).
+    """
+    n, k = index.shape
+    g = np.full(n, np.inf)
+    parent = np.full(n, -1, dtype=np.int64)
+    closed = np.zeros(n, dtype=np.bool_)
+    # Lazy deletion: a cell is pushed once per improvement, at most once per edge plus the source.
+    cap = n * k + 1
+    hf = np.empty(cap)
+    hg = np.empty(cap)                         # holds -g, as in the Python tuples
+    hi = np.empty(cap, dtype=np.int64)
+    size = 0
+    g[source] = 0.0
+    hf[0], hg[0], hi[0] = h[source], -0.0, source
+    size = 1
+    settled = 0
+    while size > 0:
+        f0, ng0, i = hf[0], hg[0], hi[0]
+        # pop: move the last entry to the root and sift it down
+        size -= 1
+        if size > 0:
+            lf, lg, li = hf[size], hg[size], hi[size]
+            pos = 0
+            while True:
+                child = 2 * pos + 1
+                if child >= size:
+                    break
+                right = child + 1
+                if right < size and _key_less(hf[right], hg[right], hi[right], hf[child], hg[child], hi[child]):
+                    child = right
+                if _key_less(hf[child], hg[child], hi[child], lf, lg, li):
+                    hf[pos], hg[pos], hi[pos] = hf[child], hg[child], hi[child]
+                    pos = child
+                else:
+                    break
+            hf[pos], hg[pos], hi[pos] = lf, lg, li
+        if closed[i]:
+            continue
+        closed[i] = True
+        settled += 1
+        if i == target:
+            break
+        gi = -ng0
+        for col in range(k):
+            j = index[i, col]
+            if j < 0:
+                continue
+            ng = gi + cost[col]
+            if ng < g[j]:
+                g[j] = ng
+                parent[j] = i
+                # push: append and sift up
+                nf, nneg = ng + h[j], -ng
+                pos = size
+                size += 1
+                while pos > 0:
+                    up = (pos - 1) // 2
+                    if _key_less(nf, nneg, j, hf[up], hg[up], hi[up]):
+                        hf[pos], hg[pos], hi[pos] = hf[up], hg[up], hi[up]
+                        pos = up
+                    else:
+                        break
+                hf[pos], hg[pos], hi[pos] = nf, nneg, j
+    return g, parent, settled
+
+
+@njit(cache=True, nogil=True)
+def descend_field(index, cost, field, start):
+    """Cells from ``start`` downhill on a cost-to-goal ``field`` to a cell of value 0.
+
+    The next cell minimises step cost plus field value; ties (within 1e-12)
+    go to the first column of the table, the compass order of the Python
+    reference. Returns an empty array when ``start`` is unreachable or the
+    descent gets stuck (an inconsistent field).
+    """
+    n, k = index.shape
+    out = np.empty(n, dtype=np.int64)
+    i = start
+    if not np.isfinite(field[i]):
+        return out[:0]
+    out[0] = i
+    m = 1
+    for _ in range(n):                          # a shortest path has at most n cells
+        if field[i] == 0.0:
+            return out[:m]
+        best, best_val = -1, np.inf
+        for col in range(k):
+            j = index[i, col]
+            if j < 0:
+                continue
+            v = cost[col] + field[j]
+            if v < best_val - 1e-12:
+                best, best_val = j, v
+        if best < 0 or m >= n:
+            return out[:0]
+        i = best
+        out[m] = i
+        m += 1
+    return out[:0]
+
+
+@njit(cache=True, nogil=True)
+def distance_heuristic(n, width, goal, four):
+    """Empty-grid distance from every flat cell to ``goal``: Manhattan when
+    ``four``, else octile ``max + (sqrt2 - 1) min``; consistent for its rule."""
+    gr, gc = goal // width, goal % width
+    h = np.empty(n)
+    for i in range(n):
+        dr = abs(i // width - gr)
+        dc = abs(i % width - gc)
+        if four:
+            h[i] = dr + dc
+        else:
+            h[i] = dr + dc + (np.sqrt(2.0) - 2.0) * min(dr, dc)
+    return h
+
+
+@njit(cache=True, nogil=True)
+def trace_parents(parent, source, target):
+    """Flat cells from ``source`` to ``target`` by following ``parent`` back from ``target``."""
+    m = 1
+    i = target
+    while i != source:
+        i = parent[i]
+        m += 1
+    out = np.empty(m, dtype=np.int64)
+    i = target
+    for pos in range(m - 1, -1, -1):
+        out[pos] = i
+        if pos:
+            i = parent[i]
+    return out
