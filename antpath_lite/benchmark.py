@@ -178,6 +178,22 @@ def saco_table(runs: int = 10) -> str:
     return "\n".join(lines)
 
 
+def msac_vs_sacodm_table(runs: int = 5) -> str:
+    """MSAC against SACOdm in time, on the thesis' comparison settings (sec. 6.3), beside its ratio."""
+    from .experiments import COMPARISON, SACO_BASE
+
+    lines = ["| scene (thesis') | our MSAC s | our SACOdm s | our SACOdm / MSAC | thesis MSAC s | thesis SACOdm s | "
+             "thesis SACOdm / MSAC |", "|---|---|---|---|---|---|---|"]
+    for scene_name, thesis_scene, saco_params, t_msac, t_saco in COMPARISON:
+        sc = load_scene(scene_name)
+        msac = statistics.median(plan_msac(sc.grid, sc.start, sc.goal, seed=k).seconds for k in range(runs))
+        saco = statistics.median(plan_sacodm(sc.grid, sc.start, sc.goal, seed=k, **{**SACO_BASE, **saco_params}).seconds
+                                 for k in range(runs))
+        lines.append(f"| {scene_name} ({thesis_scene}) | {msac:.4f} | {saco:.3f} | {saco / msac:.0f}x | "
+                     f"{t_msac[0]:.3f} | {t_saco[0]:.2f} | {t_saco[0] / t_msac[0]:.0f}x |")
+    return "\n".join(lines)
+
+
 def quality_table(planner: str, runs: int = 20, scenes=("free50", "open50", "closed50"), **params) -> str:
     """Median length / optimum of a planner over ``runs`` seeds on each scene (8-connected)."""
     from .planners import get_planner
@@ -251,5 +267,6 @@ def bench_markdown(quick: bool = False) -> str:
              exact_table(reps, 3 if quick else 5), "",
              "## MSAC tabu versions (thesis table 6.1)", "", msac_table(20 if quick else 100), "",
              "## SACO and SACOdm (thesis tables 6.8 and 6.10)", "", saco_table(3 if quick else 10), "",
+             "## MSAC against SACOdm (thesis sec. 6.3)", "", msac_vs_sacodm_table(2 if quick else 5), "",
              "## Slider latency", "", latency_table(1 if quick else 3), ""]
     return "\n".join(parts)

@@ -270,23 +270,11 @@ class Grid:
         return table
 
     def _build_table(self, moves: Moves) -> NeighbourTable:
-        h, w = self.shape
-        free = ~self._occ
-        # Pad with one ring of obstacles so every shifted view stays in range.
-        padded = np.zeros((h + 2, w + 2), dtype=bool)
-        padded[1:-1, 1:-1] = free
-        rows, cols = np.indices((h, w))
-        flat = rows * w + cols
+        from .planners.search_kernel import neighbour_index   # compiled: one pass, no temporaries
+
         offsets = moves.offsets
-        index = np.full((h * w, len(offsets)), -1, dtype=np.int64)
-        costs = np.empty(len(offsets))
-        for j, (dr, dc) in enumerate(offsets):
-            ok = free & padded[1 + dr:h + 1 + dr, 1 + dc:w + 1 + dc]
-            if moves is Moves.EIGHT_NO_CUT and dr and dc:
-                ok &= padded[1 + dr:h + 1 + dr, 1:w + 1]
-                ok &= padded[1:h + 1, 1 + dc:w + 1 + dc]
-            index[:, j] = np.where(ok, flat + dr * w + dc, -1).ravel()
-            costs[j] = SQRT2 if dr and dc else 1.0
+        index = neighbour_index(~self._occ, np.array(offsets, dtype=np.int64), moves is Moves.EIGHT_NO_CUT)
+        costs = np.array([SQRT2 if dr and dc else 1.0 for dr, dc in offsets])
         index.setflags(write=False)
         costs.setflags(write=False)
         return NeighbourTable(index=index, cost=costs, offsets=offsets)

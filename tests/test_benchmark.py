@@ -13,3 +13,15 @@ def test_slider_latency_covers_every_explorer():
     rows = slider_latency(repeats=1)
     assert [r[0][:2] for r in rows] == ["00", "02", "03", "04", "05"]
     assert all(seconds > 0 for _, _, seconds in rows)
+
+
+def test_msac_vs_sacodm_table_has_every_comparison_scene():
+    from antpath_lite.benchmark import msac_vs_sacodm_table
+    from antpath_lite.experiments import COMPARISON
+
+    table = msac_vs_sacodm_table(runs=1)
+    rows = [line for line in table.splitlines() if line.startswith("| ") and not line.startswith("| scene")]
+    assert [r.split(" | ")[0].strip("| ").split(" ")[0] for r in rows] == [c[0] for c in COMPARISON]
+    # the thesis' own ratio column comes from its published seconds, not from our run
+    for row, (_, _, _, t_msac, t_saco) in zip(rows, COMPARISON):
+        assert row.rstrip(" |").endswith(f"{t_saco[0] / t_msac[0]:.0f}x")

@@ -2,7 +2,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 
 from antpath_lite.grid import Grid
 from antpath_lite.paths import check_path, octile_distance, path_length
@@ -100,6 +100,7 @@ def test_bad_endpoints_raise_clear_errors(name):
         planner(np.zeros((2, 2)), (0, 0), (1, 1))
 
 
+@settings(max_examples=200)
 @given(grids_with_endpoints(max_side=16, max_density=0.5), moves_st)
 def test_compiled_and_python_engines_give_identical_results(case, moves):
     # Same heap key (f, -g, cell) in both engines, so the same pops, the same

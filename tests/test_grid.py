@@ -2,8 +2,11 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given
 
 from antpath_lite.grid import SQRT2, Grid, Moves, check_cell
+
+from .strategies import grids_with_endpoints, moves_st
 
 
 def test_moves_enum_parses_cli_names_and_aliases():
@@ -127,3 +130,15 @@ def test_flood_fill_matches_the_breadth_first_oracle():
             mask = reachable_mask(~g.occupancy, seed, moves)
             for cell in cells:
                 assert mask[cell] == reachable(g, seed, cell, moves)
+
+
+@given(grids_with_endpoints(min_side=1, max_side=14, max_density=0.6), moves_st)
+def test_compiled_neighbour_table_matches_the_cell_by_cell_rule(case, moves):
+    # The table is built by a compiled loop; Grid.is_move is the readable rule it must equal.
+    g, _, _ = case
+    table = g.neighbour_table(moves)
+    for cell in np.ndindex(g.shape):
+        for j, (dr, dc) in enumerate(moves.offsets):
+            nb = (cell[0] + dr, cell[1] + dc)
+            legal = g.in_bounds(nb) and g.is_move(cell, nb, moves)
+            assert table.index[g.index(cell), j] == (g.index(nb) if legal else -1)

@@ -112,6 +112,24 @@ fig, summary = exact_comparison_figure("closed50", moves="8", radius=0)
 print(summary)
 """),
 ("md", r"""
+**Two engines, one algorithm.** Both exact planners run the same best-first loop: A\* with the
+octile estimate, the wavefront with an estimate of 0. `engine="python"` runs the readable loop in
+`antpath_lite/planners/astar.py` (a `heapq` keyed by *f*, then the larger *g*); the default runs
+the same loop compiled by numba (`planners/search_kernel.py`). The heap key is the same, so the
+two pop the cells in the same order and return the very same path: only the time differs.
+"""),
+("code", r"""
+import timeit
+for engine in ("python", "numba"):
+    r = plan_astar(scene.grid, scene.start, scene.goal, engine=engine)
+    ms = min(timeit.repeat(lambda: plan_astar(scene.grid, scene.start, scene.goal, engine=engine),
+                           number=20, repeat=3)) / 20 * 1e3
+    print(f"{engine:>6}: length {r.length:.2f}, {r.expanded} expansions, {ms:.2f} ms per search")
+same = (plan_astar(scene.grid, scene.start, scene.goal, engine="python").path
+        == plan_astar(scene.grid, scene.start, scene.goal, engine="numba").path)
+print("the same path, cell for cell:", same)
+"""),
+("md", r"""
 ## 6. Explore
 
 Pick a scene, a move rule and a robot radius. The left panel shows the A\* path on the inflated

@@ -195,3 +195,28 @@ def trace_parents(parent, source, target):
         if pos:
             i = parent[i]
     return out
+
+
+@njit(cache=True, nogil=True)
+def neighbour_index(free, offsets, no_cut):
+    """The ``(n, k)`` neighbour table of a grid: ``index[i, j]`` is the cell
+    reached from free cell ``i`` by ``offsets[j]``, or ``-1`` when that move
+    leaves the grid, enters an obstacle or (``no_cut``) cuts a corner.
+    One pass over the cells; :meth:`Grid.neighbour_table` caches the result."""
+    h, w = free.shape
+    k = offsets.shape[0]
+    index = np.full((h * w, k), -1, dtype=np.int64)
+    for r in range(h):
+        for c in range(w):
+            if not free[r, c]:
+                continue
+            i = r * w + c
+            for j in range(k):
+                dr, dc = offsets[j, 0], offsets[j, 1]
+                rr, cc = r + dr, c + dc
+                if rr < 0 or rr >= h or cc < 0 or cc >= w or not free[rr, cc]:
+                    continue
+                if no_cut and dr != 0 and dc != 0 and not (free[rr, c] and free[r, cc]):
+                    continue
+                index[i, j] = rr * w + cc
+    return index
