@@ -103,7 +103,7 @@ def exact_table(repeats: int = 3, max_scenarios: int = 5) -> str:
     engine is timed too, on the second comparison. The compile itself
     happens once per machine (numba caches it) and is not in the table.
     """
-    lines = ["| scene | cells | length (all identical) | new map: ours ms | new map: pathfinding ms | new map: ratio | "
+    lines = ["| scene | cells | lengths identical (length) | new map: ours ms | new map: pathfinding ms | new map: ratio | "
              "reused map: our A* ms | reused map: our wavefront ms | reused map: pathfinding ms | reused map: ratio | "
              "our Python engine ms | pathfinding / Python engine |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
