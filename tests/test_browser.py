@@ -7,7 +7,8 @@ notebooks on 127.0.0.1 without a token and is stopped by its own PID. For
 each notebook: clear outputs, run all cells, move the explorer's first
 slider one step with the keyboard, and check that both the figure (the
 image data) and the printed summary changed. Screenshots of a failure go
-to ``.browser-screenshots/``.
+to ``.browser-screenshots/``; with ``ANTPATH_SCREENSHOTS=1`` every notebook
+leaves one there after its slider moved, to look at what a student sees.
 """
 from __future__ import annotations
 
@@ -126,6 +127,10 @@ def test_slider_redraws_figure_and_number(lab, browser, name):
             " return img && img.getAttribute('src') !== before; }", arg=[src_before], timeout=60_000)
         expect(text).not_to_have_text(text_before, timeout=60_000)
         assert image.get_attribute("src") != src_before
+        if os.environ.get("ANTPATH_SCREENSHOTS"):           # to look at what a student sees
+            SHOTS.mkdir(exist_ok=True)
+            image.scroll_into_view_if_needed()
+            page.screenshot(path=str(SHOTS / f"{name}.after-slider.png"))
     except Exception:
         SHOTS.mkdir(exist_ok=True)
         page.screenshot(path=str(SHOTS / f"{name}.png"), full_page=True)
