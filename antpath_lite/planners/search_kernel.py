@@ -69,12 +69,12 @@ def best_first(index, cost, h, source, target):
     g = np.full(n, np.inf)
     parent = np.full(n, -1, dtype=np.int64)
     closed = np.zeros(n, dtype=np.bool_)
-    # Lazy deletion: a cell is pushed once per improvement, at most once per edge plus the source.
-    cap = n * k + 1
+    # Lazy deletion: a cell is pushed once per improvement (at most once per edge), so the
+    # heap starts at n entries and doubles when full instead of reserving n * k up front.
+    cap = n + 1
     hf = np.empty(cap)
     hg = np.empty(cap)                         # holds -g, as in the Python tuples
     hi = np.empty(cap, dtype=np.int64)
-    size = 0
     g[source] = 0.0
     hf[0], hg[0], hi[0] = h[source], -0.0, source
     size = 1
@@ -116,6 +116,11 @@ def best_first(index, cost, h, source, target):
                 parent[j] = i
                 # push: append and sift up
                 nf, nneg = ng + h[j], -ng
+                if size == cap:
+                    cap *= 2
+                    hf2, hg2, hi2 = np.empty(cap), np.empty(cap), np.empty(cap, dtype=np.int64)
+                    hf2[:size], hg2[:size], hi2[:size] = hf[:size], hg[:size], hi[:size]
+                    hf, hg, hi = hf2, hg2, hi2
                 pos = size
                 size += 1
                 while pos > 0:
