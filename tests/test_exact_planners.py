@@ -131,3 +131,28 @@ def test_unknown_engine_is_a_clear_error(name):
     g = Grid.from_ascii("...")
     with pytest.raises(ValueError, match="engine must be one of 'auto', 'numba', 'python', got 'c'"):
         get_planner(name)(g, (0, 0), (0, 2), engine="c")
+
+
+def test_without_numba_the_python_engine_takes_over_with_the_same_answer():
+    # A fresh interpreter in which `import numba` fails, as on a machine without it.
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; sys.modules['numba'] = None\n"
+        "from antpath_lite import load_scene, plan_astar\n"
+        "s = load_scene('closed50')\n"
+        "r = plan_astar(s.grid, s.start, s.goal)\n"
+        "print(r.params['engine'], repr(r.length), len(r.path))\n"
+        "try:\n"
+        "    plan_astar(s.grid, s.start, s.goal, engine='numba')\n"
+        "except ValueError as e:\n"
+        "    print(e)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.splitlines()
+    from antpath_lite import load_scene
+
+    s = load_scene("closed50")
+    ref = plan_astar(s.grid, s.start, s.goal, engine="numba")
+    assert out[0] == f"python {ref.length!r} {len(ref.path)}"
+    assert "engine='numba' needs the numba package" in out[1]

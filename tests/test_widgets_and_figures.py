@@ -175,3 +175,39 @@ def test_range_study_rows_and_random_obstacles():
     assert random_obstacles(s.grid, 5, seed=1, avoid=(s.start, s.goal)) == obs
     with pytest.raises(ValueError, match="must be >= 0"):
         random_obstacles(s.grid, -1)
+
+
+def test_explorer_reuses_its_layout_only_while_the_figure_keeps_its_shape():
+    import io
+
+    from PIL import Image
+
+    def draw(rows, value):
+        fig, (a, b) = plt.subplots(1, 2, figsize=(8, 4), layout="constrained")
+        a.imshow(np.full((rows, 20), value))
+        a.set_title(f"{rows} x 20")
+        b.plot([0, 1], [0, value])
+        return fig, f"value {value}"
+
+    seen = []
+    ex = Explorer(draw, {"rows": int_slider("rows", 20, 5, 40), "value": int_slider("value", 1, 1, 9)})
+    first_boxes = np.array([box.bounds for box in ex._layout[1]])
+    real_render = ex._render
+
+    def spy(fig):
+        png = real_render(fig)
+        seen.append((type(fig.get_layout_engine()).__name__,
+                     np.array([ax.get_position(original=True).bounds for ax in fig.axes]),
+                     Image.open(io.BytesIO(png)).size))
+        return png
+
+    ex._render = spy
+    ex.controls["value"].value = 5               # same shape: the first drawing's boxes are reused
+    engine, boxes, size = seen[-1]
+    assert engine == "PlaceHolderLayoutEngine" and ex.summary == "value 5"
+    np.testing.assert_allclose(boxes, first_boxes)
+    assert size[0] > 400 and size[1] > 200
+    ex.controls["rows"].value = 5                # another image shape: laid out afresh
+    engine, boxes, _ = seen[-1]
+    assert engine == "ConstrainedLayoutEngine"
+    assert not np.allclose(boxes, first_boxes)
