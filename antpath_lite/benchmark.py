@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from .grid import Grid, Moves
+from .grid import Grid
 from .paths import path_length
 from .planners import plan_astar, plan_msac, plan_sacodm, plan_wavefront
 from .scenes import load_scene, read_movingai_map, read_movingai_scen

@@ -62,7 +62,7 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
         found = bool(np.isfinite(gval[g]))
         cells = trace_parents(parent, s, g) if found else None
     else:
-        gval, parent, expanded = _astar_python(table.adjacency, octile_heuristic(grid, goal, moves).tolist(), s, g)
+        gval, parent, expanded = best_first_python(table.adjacency, octile_heuristic(grid, goal, moves).tolist(), s, g)
         found = math.isfinite(gval[g])
         cells = _trace_python(parent, s, g) if found else None
     path = grid.cells_of(cells) if found else None
@@ -99,8 +99,14 @@ def _trace_python(parent: list, s: int, g: int) -> list:
     return cells[::-1]
 
 
-def _astar_python(adjacency: list, h: list, s: int, g: int) -> tuple[list, list, int]:
-    """The reference A* loop: heapq keyed ``(f, -g, cell)``, so ties go to the larger g."""
+def best_first_python(adjacency: list, h: list, s: int, g: int) -> tuple[list, list, int]:
+    """The reference best-first loop: a ``heapq`` keyed ``(f, -g, cell)``, ties to the larger g.
+
+    A* with the octile ``h``; Dijkstra (the wavefront) with ``h = 0`` and
+    ``g = -1`` (settle everything). :func:`.search_kernel.best_first` is the
+    same loop compiled. Returns the g list, the parent list and the number
+    of settled cells.
+    """
     n = len(adjacency)
     gval = [math.inf] * n
     parent = [-1] * n

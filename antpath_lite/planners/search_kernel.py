@@ -80,7 +80,7 @@ def best_first(index, cost, h, source, target):
     size = 1
     settled = 0
     while size > 0:
-        f0, ng0, i = hf[0], hg[0], hi[0]
+        ng0, i = hg[0], hi[0]
         # pop: move the last entry to the root and sift it down
         size -= 1
         if size > 0:

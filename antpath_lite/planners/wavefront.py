@@ -7,7 +7,6 @@ the oracle every test of the ant planners compares against.
 """
 from __future__ import annotations
 
-import heapq
 import math
 import time
 
@@ -16,6 +15,7 @@ import numpy as np
 from ..grid import Cell, Grid, Moves
 from ..results import PlanResult
 from ._common import prepare, resolve_engine
+from .astar import best_first_python
 from .search_kernel import best_first, descend_field
 
 
@@ -34,7 +34,7 @@ def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
         then only an upper bound); used when only one path is wanted.
     engine : {"auto", "numba", "python"}
         The compiled kernel (:func:`.search_kernel.best_first` with ``h = 0``)
-        or the readable loop below; identical fields.
+        or the same loop in Python (:func:`.astar.best_first_python`); identical fields.
 
     Returns
     -------
@@ -46,32 +46,12 @@ def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
     g = grid.index(goal)
     target = grid.index(stop_at) if stop_at is not None else -1
     table = grid.neighbour_table(moves)
+    # Dijkstra is best-first search with h = 0; the parents are not needed (descend reads the field).
     if resolve_engine(engine) == "numba":
         dist, _, settled = best_first(table.index, table.cost, np.zeros(grid.n_cells), g, target)
-        # (Dijkstra is A* with h = 0; the parents are not needed: descend reads the field.)
-        return dist.reshape(grid.shape), settled
-    adjacency = table.adjacency
-    n = grid.n_cells
-    dist = [math.inf] * n
-    dist[g] = 0.0
-    heap = [(0.0, g)]
-    done = bytearray(n)
-    settled = 0
-    push, pop = heapq.heappush, heapq.heappop
-    while heap:
-        d, i = pop(heap)
-        if done[i]:
-            continue
-        done[i] = 1
-        settled += 1
-        if i == target:
-            break
-        for j, c in adjacency[i]:
-            nd = d + c
-            if nd < dist[j]:
-                dist[j] = nd
-                push(heap, (nd, j))
-    return np.array(dist).reshape(grid.shape), settled
+    else:
+        dist, _, settled = best_first_python(table.adjacency, [0.0] * grid.n_cells, g, target)
+    return np.asarray(dist, dtype=float).reshape(grid.shape), settled
 
 
 def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = Moves.EIGHT,
