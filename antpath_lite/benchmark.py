@@ -99,8 +99,8 @@ def exact_table(repeats: int = 3, max_scenarios: int = 5) -> str:
     * **many queries on one map**: both reuse the structure; pathfinding's
       per-search ``cleanup()`` is counted, our table is cached on the grid.
 
-    Our A* runs with the compiled engine (numba); the pure-Python reference
-    engine is timed too, on the second comparison. The compile itself
+    Our A* runs with the compiled search loop (numba); the pure-Python
+    loop (``engine="python"``) is timed too, on the second comparison. The compile itself
     happens once per machine (numba caches it) and is not in the table.
     """
     lines = ["| scene | cells | lengths identical (length) | new map: ours ms | new map: pathfinding ms | new map: ratio | "
@@ -143,9 +143,9 @@ def exact_table(repeats: int = 3, max_scenarios: int = 5) -> str:
             f"\nAt identical lengths, our compiled A* is {min(cold_ratios):.0f}x to {max(cold_ratios):.0f}x faster "
             f"than pathfinding's A* for one query on a new map (median {statistics.median(cold_ratios):.0f}x) and "
             f"{min(warm_ratios):.0f}x to {max(warm_ratios):.0f}x faster when both reuse the map (median "
-            f"{statistics.median(warm_ratios):.0f}x). Our pure-Python reference engine, the same algorithm without "
-            f"numba, is {min(python_ratios):.1f}x to {max(python_ratios):.1f}x faster than pathfinding (both pure "
-            "Python, map reused).")
+            f"{statistics.median(warm_ratios):.0f}x). With the search loop itself in pure Python "
+            f"(engine='python', the same table and heuristic) ours is {min(python_ratios):.1f}x to "
+            f"{max(python_ratios):.1f}x faster than pathfinding (map reused).")
     return "\n".join(lines)
 
 

@@ -120,11 +120,18 @@ class NeighbourTable:
     neighbours : list of list of int
         Only the neighbour indices, for the scout ants' inner loop (also
         built on first use).
+    n_moves : int
+        How many legal moves the table holds (bounds the compiled search's heap).
     """
 
     index: np.ndarray
     cost: np.ndarray
     offsets: tuple[Cell, ...]
+
+    @cached_property
+    def n_moves(self) -> int:
+        """Number of legal moves (directed edges) in the table."""
+        return int(np.count_nonzero(self.index >= 0))
 
     @cached_property
     def adjacency(self) -> list:

@@ -13,11 +13,10 @@ import time
 
 import numpy as np
 
-from ..grid import SQRT2, Cell, Grid, Moves
+from ..grid import Cell, Grid, Moves
 from ..paths import path_length
 from ..results import PlanResult
 from ._common import prepare, resolve_engine
-from .search_kernel import best_first, distance_heuristic, trace_parents
 
 
 def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Moves.EIGHT,
@@ -54,18 +53,18 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
     grid, start, goal, moves = prepare(grid, start, goal, moves)
     engine = resolve_engine(engine)
     t0 = time.perf_counter()
+    from .search_kernel import best_first, distance_heuristic, trace_parents   # numba loads on first use
+
     s, g = grid.index(start), grid.index(goal)
     table = grid.neighbour_table(moves)
+    # The heuristic of every cell at once, so either loop only indexes it.
+    h = distance_heuristic(grid.n_cells, grid.width, g, moves is Moves.FOUR)
     if engine == "numba":
-        h = distance_heuristic(grid.n_cells, grid.width, g, moves is Moves.FOUR)
-        gval, parent, expanded = best_first(table.index, table.cost, h, s, g)
-        found = bool(np.isfinite(gval[g]))
-        cells = trace_parents(parent, s, g) if found else None
+        gval, parent, expanded = best_first(table.index, table.cost, h, s, g, table.n_moves + 1)
     else:
-        gval, parent, expanded = best_first_python(table.adjacency, octile_heuristic(grid, goal, moves).tolist(), s, g)
-        found = math.isfinite(gval[g])
-        cells = _trace_python(parent, s, g) if found else None
-    path = grid.cells_of(cells) if found else None
+        gval, parent, expanded = best_first_python(table.adjacency, h.tolist(), s, g)
+    found = math.isfinite(gval[g])
+    path = grid.cells_of(trace_parents(np.asarray(parent, dtype=np.int64), s, g)) if found else None
     seconds = time.perf_counter() - t0
     length = path_length(path)
     field = np.array(gval, dtype=float).reshape(grid.shape)
@@ -77,26 +76,6 @@ def plan_astar(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Mo
         field=field, field_name="cost from start (g)", iterations=1,
         expanded=expanded, seconds=seconds, message=message,
     )
-
-
-def octile_heuristic(grid: Grid, goal: Cell, moves: Moves) -> np.ndarray:
-    """The exact empty-grid distance from every cell to ``goal``, as one flat array.
-
-    Octile ``max + (sqrt2 - 1) min`` for the 8-connected rules, Manhattan for
-    4-connected; computed with numpy so the search loop only indexes.
-    """
-    rows, cols = np.divmod(np.arange(grid.n_cells), grid.width)
-    dr, dc = np.abs(rows - goal[0]), np.abs(cols - goal[1])
-    if moves is Moves.FOUR:
-        return (dr + dc).astype(float)
-    return dr + dc + (SQRT2 - 2.0) * np.minimum(dr, dc)
-
-
-def _trace_python(parent: list, s: int, g: int) -> list:
-    cells = [g]
-    while cells[-1] != s:
-        cells.append(parent[cells[-1]])
-    return cells[::-1]
 
 
 def best_first_python(adjacency: list, h: list, s: int, g: int) -> tuple[list, list, int]:

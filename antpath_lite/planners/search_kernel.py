@@ -3,9 +3,14 @@
 One function serves both exact planners: with a heuristic it is A* (Hart,
 Nilsson and Raphael 1968), with ``h = 0`` it is Dijkstra's algorithm, which
 is the thesis' wavefront (section 6, WF-RNA). It is the same algorithm as the
-readable pure-Python loops in :mod:`.astar` and :mod:`.wavefront` (the
+readable pure-Python loop :func:`.astar.best_first_python` (the
 ``engine="python"`` reference), written over flat numpy arrays so that numba
-can compile it to machine code.
+can compile it to machine code. The small helpers below (table, heuristic,
+parent trace, downhill walk) serve both engines; only the search loop has a
+Python twin, kept for reading and as the property tests' reference.
+
+Importing this module imports numba (about 0.2 s), so the planners import it
+on first use rather than at ``import antpath_lite``.
 
 The heap orders entries by the key ``(f, -g, index)``, exactly as the Python
 loops order their ``heapq`` tuples. Every key is distinct (a cell is pushed
@@ -41,7 +46,7 @@ def _key_less(f1, ng1, i1, f2, ng2, i2):
 
 
 @njit(cache=True, nogil=True)
-def best_first(index, cost, h, source, target):
+def best_first(index, cost, h, source, target, capacity):
     """Best-first search from ``source`` with costs ``cost`` and heuristic ``h``.
 
     Parameters
@@ -54,6 +59,9 @@ def best_first(index, cost, h, source, target):
         A consistent heuristic (``0`` everywhere for Dijkstra).
     source, target : int
         Flat indices; ``target = -1`` settles every reachable cell.
+    capacity : int
+        Heap slots: the number of legal moves plus one
+        (``NeighbourTable.n_moves + 1``) always suffices.
 
     Returns
     -------
@@ -69,9 +77,12 @@ def best_first(index, cost, h, source, target):
     g = np.full(n, np.inf)
     parent = np.full(n, -1, dtype=np.int64)
     closed = np.zeros(n, dtype=np.bool_)
-    # Lazy deletion: a cell is pushed once per improvement (at most once per edge), so the
-    # heap starts at n entries and doubles when full instead of reserving n * k up front.
-    cap = n + 1
+    # Lazy deletion, as in the Python loop: a cell is pushed again on every improvement
+    # and the stale entry skipped when it surfaces. A push needs a strict improvement
+    # along a move out of a cell being settled, and each cell is settled once, so there
+    # are at most (number of legal moves) + 1 pushes: ``capacity``. (Fixed arrays: a heap
+    # that grew by reallocating made numba's loop about 7x slower.)
+    cap = capacity
     hf = np.empty(cap)
     hg = np.empty(cap)                         # holds -g, as in the Python tuples
     hi = np.empty(cap, dtype=np.int64)
@@ -116,11 +127,6 @@ def best_first(index, cost, h, source, target):
                 parent[j] = i
                 # push: append and sift up
                 nf, nneg = ng + h[j], -ng
-                if size == cap:
-                    cap *= 2
-                    hf2, hg2, hi2 = np.empty(cap), np.empty(cap), np.empty(cap, dtype=np.int64)
-                    hf2[:size], hg2[:size], hi2[:size] = hf[:size], hg[:size], hi[:size]
-                    hf, hg, hi = hf2, hg2, hi2
                 pos = size
                 size += 1
                 while pos > 0:

@@ -7,16 +7,15 @@ the oracle every test of the ant planners compares against.
 """
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
 
 from ..grid import Cell, Grid, Moves
+from ..paths import path_length
 from ..results import PlanResult
 from ._common import prepare, resolve_engine
 from .astar import best_first_python
-from .search_kernel import best_first, descend_field
 
 
 def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
@@ -48,44 +47,30 @@ def cost_to_goal(grid: Grid, goal: Cell, moves: "Moves | str" = Moves.EIGHT,
     table = grid.neighbour_table(moves)
     # Dijkstra is best-first search with h = 0; the parents are not needed (descend reads the field).
     if resolve_engine(engine) == "numba":
-        dist, _, settled = best_first(table.index, table.cost, np.zeros(grid.n_cells), g, target)
+        from .search_kernel import best_first
+
+        dist, _, settled = best_first(table.index, table.cost, np.zeros(grid.n_cells), g, target,
+                                      table.n_moves + 1)
     else:
         dist, _, settled = best_first_python(table.adjacency, [0.0] * grid.n_cells, g, target)
     return np.asarray(dist, dtype=float).reshape(grid.shape), settled
 
 
-def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = Moves.EIGHT,
-            engine: str = "auto") -> tuple[Cell, ...] | None:
+def descend(grid: Grid, field: np.ndarray, start: Cell, moves: "Moves | str" = Moves.EIGHT) -> tuple[Cell, ...] | None:
     """Follow a cost-to-goal field downhill from ``start`` to the goal (cost 0).
 
     At each cell the next one is the neighbour minimising step cost plus its
     field value; ties go to the first in compass order, so the result is
-    deterministic. ``engine`` as in :func:`cost_to_goal`; both give the same cells.
+    deterministic. ``None`` when ``start`` is unreachable. One walk of at most
+    the path's length, done by :func:`.search_kernel.descend_field` for both
+    engines (only the search loop has a Python twin).
     """
-    moves = Moves.parse(moves)
-    table = grid.neighbour_table(moves)
-    flat = field.ravel()
-    i = grid.index(start)
-    if resolve_engine(engine) == "numba":
-        cells = descend_field(table.index, table.cost, np.ascontiguousarray(flat, dtype=float), i)
-        return grid.cells_of(cells) if len(cells) else None
-    if not math.isfinite(flat[i]):
-        return None
-    out = [i]
-    # A shortest path has at most n_cells cells: the cap only guards bugs.
-    for _ in range(grid.n_cells):
-        if flat[i] == 0.0:
-            return grid.cells_of(out)
-        best, best_val = -1, math.inf
-        for j, c in table.adjacency[i]:
-            v = c + flat[j]
-            if v < best_val - 1e-12:
-                best, best_val = j, v
-        if best < 0:
-            return None
-        i = best
-        out.append(i)
-    raise RuntimeError("wavefront descent did not reach the goal; the field is inconsistent")
+    from .search_kernel import descend_field
+
+    table = grid.neighbour_table(Moves.parse(moves))
+    flat = np.ascontiguousarray(field, dtype=float).ravel()
+    cells = descend_field(table.index, table.cost, flat, grid.index(start))
+    return grid.cells_of(cells) if len(cells) else None
 
 
 def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" = Moves.EIGHT,
@@ -105,8 +90,8 @@ def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" 
         is the complete cost-to-goal map for plots. ``False`` stops once the
         start is reached, which is faster for one query.
     engine : {"auto", "numba", "python"}
-        Compiled kernel or readable loop (see :func:`cost_to_goal`); the
-        same field and the same path either way.
+        Compiled search loop or the readable Python one (see
+        :func:`cost_to_goal`); the same field and the same path either way.
     seed, callback
         Accepted for the common planner signature; the wavefront is
         deterministic and has no iterations to report.
@@ -128,12 +113,9 @@ def plan_wavefront(grid: Grid, start: Cell, goal: Cell, *, moves: "Moves | str" 
     engine = resolve_engine(engine)
     t0 = time.perf_counter()
     field, settled = cost_to_goal(grid, goal, moves, stop_at=None if full_field else start, engine=engine)
-    path = descend(grid, field, start, moves, engine=engine)
+    path = descend(grid, field, start, moves)
     seconds = time.perf_counter() - t0
-    length = float(field[start]) if path is not None else math.inf
-    if path is not None:
-        from ..paths import path_length
-        length = path_length(path)
+    length = path_length(path)
     message = (f"shortest path of length {length:.2f} ({len(path) - 1} steps)" if path is not None
                else f"no path: the goal {goal} cannot be reached from the start {start} under the {moves.label} rule")
     return PlanResult(
