@@ -74,3 +74,18 @@ def bellman_ford_length(grid: Grid, start, goal, moves: Moves) -> float:
         if not changed:
             break
     return float(dist[start])
+
+
+def check_against_optimum(grid: Grid, result, start, goal, moves):
+    """The property every ant planner owes: a valid path never shorter than the
+    wavefront's optimum, or a clear no-path result. Returns the optimum's result."""
+    from antpath_lite.paths import check_path
+    from antpath_lite.planners import plan_wavefront
+
+    optimum = plan_wavefront(grid, start, goal, moves=moves)
+    if result.found:
+        check_path(grid, result.path, start, goal, moves)
+        assert result.length >= optimum.length - 1e-9
+    else:
+        assert result.path is None and math.isinf(result.length) and "no path" in result.message
+    return optimum

@@ -1,4 +1,3 @@
-import math
 
 import numpy as np
 import pytest
@@ -11,7 +10,7 @@ from antpath_lite.planners import plan_msac, plan_wavefront
 from antpath_lite.planners.msac import default_max_steps
 from antpath_lite.scenes import load_scene
 
-from .strategies import grids_with_endpoints, moves_st
+from .strategies import check_against_optimum, grids_with_endpoints, moves_st
 
 # A blind corridor (1, 2)-(1, 4) beside the start; the real route goes down and right.
 DEAD_END = Grid.from_ascii("""
@@ -32,12 +31,7 @@ def test_msac_paths_are_valid_never_short_and_reproducible(case, moves, tabu, m,
     grid, start, goal = case
     kw = dict(m=m, max_iterations=2, tabu=tabu, moves=moves, seed=seed)
     r = plan_msac(grid, start, goal, **kw)
-    optimum = plan_wavefront(grid, start, goal, moves=moves)
-    if r.found:
-        check_path(grid, r.path, start, goal, moves)
-        assert r.length >= optimum.length - 1e-9
-    else:
-        assert r.path is None and math.isinf(r.length) and "no path" in r.message
+    optimum = check_against_optimum(grid, r, start, goal, moves)
     if not optimum.found:
         assert not r.found
     # bounded work: at most MAX * Smax steps of 2m ants

@@ -1,4 +1,3 @@
-import math
 
 import numpy as np
 import pytest
@@ -7,10 +6,10 @@ from hypothesis import strategies as st
 
 from antpath_lite.grid import Grid
 from antpath_lite.paths import check_path, octile_distance
-from antpath_lite.planners import plan_saco, plan_sacodm, plan_wavefront
+from antpath_lite.planners import plan_saco, plan_sacodm
 from antpath_lite.scenes import load_scene
 
-from .strategies import grids_with_endpoints, moves_st
+from .strategies import check_against_optimum, grids_with_endpoints, moves_st
 
 
 @given(grids_with_endpoints(max_side=12), moves_st, st.integers(0, 1000), st.sampled_from(["first", "rolling"]),
@@ -21,12 +20,7 @@ def test_sacodm_paths_valid_never_short_bounded_and_reproducible(case, moves, se
     kw = dict(n_ants=2, n_iterations=3, beta=beta, gamma=gamma, gamma_type=gamma_type, update=update,
               processing=processing, moves=moves, seed=seed, max_steps=3000)
     r = plan_sacodm(grid, start, goal, **kw)
-    best = plan_wavefront(grid, start, goal, moves=moves)
-    if r.found:
-        check_path(grid, r.path, start, goal, moves)
-        assert r.length >= best.length - 1e-9
-    else:
-        assert math.isinf(r.length) and "no path" in r.message
+    best = check_against_optimum(grid, r, start, goal, moves)
     if not best.found:
         assert not r.found and r.extras["capped_walks"] + r.extras["stuck_walks"] == 2 * 3
     assert r.ant_steps <= 2 * 3 * 3000        # every walk within its cap
